@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.22)
+project(terradyn VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(TERRADYN_WERROR "Treat compiler warnings as errors" OFF)
+option(TERRADYN_BUILD_TESTS "Build the tests" ON)
+option(TERRADYN_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(TERRADYN_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# Everything lands in build/bin and build/lib; apps find the plugin as ../lib/libterradyn.so.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(cmake/TerradynMuJoCo.cmake)
+# Binaries find exactly the libmujoco they were linked against without LD_LIBRARY_PATH.
+set(CMAKE_BUILD_RPATH "${TERRADYN_MUJOCO_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "${TERRADYN_MUJOCO_LIBDIR}")
+
+add_subdirectory(plugin)
+add_subdirectory(apps)
+if(TERRADYN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

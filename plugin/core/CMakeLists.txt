@@ -1,0 +1,8 @@
+# The physics core: media, force laws, surface elements. Plain C++ and Eigen, no MuJoCo.
+add_library(terradyn_core STATIC
+  geom_force.cc
+  medium.cc
+  surface_elements.cc
+  yield_law.cc)
+target_include_directories(terradyn_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(terradyn_core PUBLIC Eigen3::Eigen)

@@ -1,0 +1,48 @@
+// Net granular force on one geom: the sum of element tractions over its submerged, leading
+// elements, with elements cut by the free surface clipped to their submerged part.
+
+#ifndef TERRADYN_PLUGIN_CORE_GEOM_FORCE_H_
+#define TERRADYN_PLUGIN_CORE_GEOM_FORCE_H_
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "plugin/core/force_law.h"
+#include "plugin/core/surface_elements.h"
+
+namespace terradyn {
+
+// Pose and velocity of a geom in the world frame (z up).
+struct GeomMotion {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // geom frame -> world
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();      // geom centre, m
+  Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();   // of the geom centre, m/s
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // rad/s
+};
+
+struct Wrench {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   // N
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // N m, about the geom centre
+  int active_elements = 0;                           // submerged and leading
+};
+
+// Integral of max(0, depth) over an element whose depth varies linearly from
+// center_depth - half_span to center_depth + half_span (uniformly in between), per unit area.
+// Exact for a rectangle with one edge vertical; a smooth approximation otherwise.
+inline double EffectiveDepth(double center_depth, double half_span) {
+  if (center_depth >= half_span) return center_depth;
+  if (center_depth <= -half_span) return 0;
+  const double s = center_depth + half_span;
+  return s * s / (4 * half_span);
+}
+
+// Net wrench on a geom below a horizontal free surface at height surface_height. Allocates
+// nothing. The caller skips geoms wholly above the surface (bounding radius) before calling.
+Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& motion,
+                 double surface_height, const ForceLaw& law);
+
+}  // namespace terradyn
+
+#endif  // TERRADYN_PLUGIN_CORE_GEOM_FORCE_H_

@@ -1,0 +1,56 @@
+// Surface elements: a geom's surface cut into small flat patches, once, in the geom's frame.
+//
+// Each element carries its centre, outward unit normal, area and two tangent half-edge vectors.
+// The half-edge vectors give the element's vertical half-span once it is rotated into the world,
+// so that an element cut by the free surface can be clipped (see GeomForce) instead of being
+// counted whole or not at all.
+
+#ifndef TERRADYN_PLUGIN_CORE_SURFACE_ELEMENTS_H_
+#define TERRADYN_PLUGIN_CORE_SURFACE_ELEMENTS_H_
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace terradyn {
+
+struct SurfaceElement {
+  Eigen::Vector3d center;  // geom frame, m
+  Eigen::Vector3d normal;  // geom frame, unit, outward
+  Eigen::Vector3d half_u;  // geom frame, half of the first edge, m
+  Eigen::Vector3d half_v;  // geom frame, half of the second edge, m
+  double area;             // m^2
+};
+
+enum class Shape { kBox, kSphere, kCapsule, kCylinder, kEllipsoid, kMesh };
+
+// Name of a shape as MJCF spells it ("box", "sphere", ...).
+const char* ShapeName(Shape shape);
+
+// A triangle mesh in the geom frame (vertices xyz, faces as vertex-index triples).
+struct TriangleMesh {
+  std::vector<double> vertices;
+  std::vector<int> faces;
+};
+
+// Size parameters follow MuJoCo's geom_size: box half-sizes (x, y, z); sphere radius; capsule and
+// cylinder (radius, half-length along z); ellipsoid semi-axes (x, y, z). Mesh ignores size.
+struct ShapeSpec {
+  Shape shape = Shape::kBox;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  const TriangleMesh* mesh = nullptr;
+};
+
+// Number of elements Discretize would produce (cheap; lets callers refuse absurd requests).
+long long CountElements(const ShapeSpec& spec, double element_size);
+
+// Cuts the shape into elements no longer than element_size along either edge (curved patches:
+// along the arc). Returns false with a message in *error on bad sizes or a mesh without area.
+bool Discretize(const ShapeSpec& spec, double element_size, std::vector<SurfaceElement>* out,
+                std::string* error);
+
+}  // namespace terradyn
+
+#endif  // TERRADYN_PLUGIN_CORE_SURFACE_ELEMENTS_H_

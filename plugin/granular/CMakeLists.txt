@@ -1,0 +1,9 @@
+# libterradyn: the MuJoCo plugin library (registers terradyn.granular when loaded).
+add_library(terradyn SHARED
+  config.cc
+  granular.cc
+  register.cc)
+target_link_libraries(terradyn PUBLIC terradyn_core terradyn::mujoco)
+target_include_directories(terradyn PUBLIC ${PROJECT_SOURCE_DIR})
+# Catch unresolved symbols at link time rather than at dlopen.
+target_link_options(terradyn PRIVATE -Wl,--no-undefined)

@@ -1,0 +1,53 @@
+// Strict reading of one plugin instance's config keys. Every failure produces one message that
+// names the instance, the key, the value and what is accepted.
+
+#ifndef TERRADYN_PLUGIN_GRANULAR_CONFIG_H_
+#define TERRADYN_PLUGIN_GRANULAR_CONFIG_H_
+
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+namespace terradyn {
+
+// Parses a whole string (surrounding blanks allowed) as a finite number.
+bool ParseNumber(const std::string& text, double* out);
+
+// Splits on blanks.
+std::vector<std::string> SplitNames(const std::string& text);
+
+class ConfigReader {
+ public:
+  ConfigReader(const mjModel* m, int instance, const char* plugin_name);
+
+  const std::string& instance_name() const { return instance_name_; }
+
+  // The value as written ("" when the key is not set), blanks trimmed.
+  std::string Text(const char* key) const;
+  bool Has(const char* key) const { return !Text(key).empty(); }
+
+  // A number from `key`, or `fallback` when unset. Fails unless lo <= value <= hi (strict bounds
+  // when open_lo / open_hi). `accepted` describes the range for the message.
+  bool Number(const char* key, double fallback, double lo, double hi, bool open_lo,
+              const char* accepted, double* out);
+
+  // Records a failure about `key`; returns false for convenient `return Fail(...)`.
+  bool Fail(const char* key, const std::string& value, const std::string& accepted,
+            const std::string& problem = "");
+  // Records a failure not tied to one value (the instance is prefixed).
+  bool FailMessage(const std::string& message);
+
+  const std::string& error() const { return error_; }
+
+ private:
+  const mjModel* m_;
+  int instance_;
+  std::string plugin_name_;
+  std::string instance_name_;
+  std::string error_;
+};
+
+}  // namespace terradyn
+
+#endif  // TERRADYN_PLUGIN_GRANULAR_CONFIG_H_

@@ -1,0 +1,356 @@
+#include "plugin/granular/granular.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <utility>
+
+#include <Eigen/Core>
+#include <mujoco/mjplugin.h>
+
+#include "plugin/core/medium.h"
+#include "plugin/core/yield_law.h"
+#include "plugin/granular/config.h"
+
+namespace terradyn {
+namespace {
+
+// Config keys, in the order of the README's table.
+constexpr const char* kKeys[] = {
+    "model",    "medium",  "phi",   "alpha_p",      "alpha_d",
+    "alpha_up", "friction", "surface", "geoms",     "bodies",
+    "element_size", "regularization_speed"};
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string Name(const mjModel* m, mjtObj type, int id) {
+  const char* name = mj_id2name(m, type, id);
+  return name && name[0] ? std::string(name) : "#" + std::to_string(id);
+}
+
+std::string GeomLabel(const mjModel* m, int g) {
+  return "geom '" + Name(m, mjOBJ_GEOM, g) + "' (body '" +
+         Name(m, mjOBJ_BODY, m->geom_bodyid[g]) + "')";
+}
+
+std::string Format(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+bool ToShape(int type, Shape* shape) {
+  switch (type) {
+    case mjGEOM_BOX: *shape = Shape::kBox; return true;
+    case mjGEOM_SPHERE: *shape = Shape::kSphere; return true;
+    case mjGEOM_CAPSULE: *shape = Shape::kCapsule; return true;
+    case mjGEOM_CYLINDER: *shape = Shape::kCylinder; return true;
+    case mjGEOM_ELLIPSOID: *shape = Shape::kEllipsoid; return true;
+    case mjGEOM_MESH: *shape = Shape::kMesh; return true;
+    default: return false;
+  }
+}
+
+const char* GeomTypeName(int type) {
+  switch (type) {
+    case mjGEOM_PLANE: return "plane";
+    case mjGEOM_HFIELD: return "hfield";
+    case mjGEOM_SDF: return "sdf";
+    default: break;
+  }
+  Shape s;
+  return ToShape(type, &s) ? ShapeName(s) : "unsupported";
+}
+
+// World pose of a geom on a static body, from the model alone (init runs before kinematics).
+void StaticGeomPose(const mjModel* m, int g, mjtNum pos[3], mjtNum quat[4]) {
+  mju_copy3(pos, m->geom_pos + 3 * g);
+  mju_copy4(quat, m->geom_quat + 4 * g);
+  for (int b = m->geom_bodyid[g]; b > 0; b = m->body_parentid[b]) {
+    mjtNum p[3], q[4];
+    mju_rotVecQuat(p, pos, m->body_quat + 4 * b);
+    mju_addTo3(p, m->body_pos + 3 * b);
+    mju_mulQuat(q, m->body_quat + 4 * b, quat);
+    mju_copy3(pos, p);
+    mju_copy4(quat, q);
+  }
+}
+
+bool Collides(const mjModel* m, int a, int b) {
+  return (m->geom_contype[a] & m->geom_conaffinity[b]) ||
+         (m->geom_contype[b] & m->geom_conaffinity[a]);
+}
+
+// Reads `surface`: a height in m, or the name of a horizontal plane geom on a static body.
+bool ReadSurface(const mjModel* m, ConfigReader* r, double* height, int* plane) {
+  const char* accepted = "a height in m, or the name of a horizontal plane geom on a static body";
+  const std::string text = r->Text("surface");
+  *plane = -1;
+  if (text.empty()) return r->Fail("surface", "", accepted, "missing");
+  double value;
+  const bool number = ParseNumber(text, &value);
+  const int g = mj_name2id(m, mjOBJ_GEOM, text.c_str());
+  if (number && g >= 0) {
+    return r->Fail("surface", text, accepted, "ambiguous (both a number and a geom name)");
+  }
+  if (number) {
+    *height = value;
+    return true;
+  }
+  if (g < 0) return r->Fail("surface", text, accepted, "neither a number nor a geom name");
+  if (m->geom_type[g] != mjGEOM_PLANE) {
+    return r->Fail("surface", text, accepted,
+                   std::string("a ") + GeomTypeName(m->geom_type[g]) + " geom, not a plane");
+  }
+  if (m->body_weldid[m->geom_bodyid[g]] != 0) {
+    return r->Fail("surface", text, accepted, "a plane on a moving body");
+  }
+  mjtNum pos[3], quat[4], normal[3];
+  const mjtNum z[3] = {0, 0, 1};
+  StaticGeomPose(m, g, pos, quat);
+  mju_rotVecQuat(normal, z, quat);
+  if (normal[2] < 1 - 1e-9) {
+    return r->Fail("surface", text, accepted, "a plane that is not horizontal (normal not +z)");
+  }
+  *height = pos[2];
+  *plane = g;
+  return true;
+}
+
+// Collects the tagged geoms: geoms of bodies that reference the instance, of bodies in
+// `bodies`, and geoms in `geoms`.
+bool ReadTags(const mjModel* m, int instance, ConfigReader* r, std::set<int>* geoms) {
+  const auto add_body = [&](int b) {
+    for (int i = 0; i < m->body_geomnum[b]; ++i) geoms->insert(m->body_geomadr[b] + i);
+  };
+  for (int b = 0; b < m->nbody; ++b) {
+    if (m->body_plugin[b] == instance) add_body(b);
+  }
+  for (const std::string& name : SplitNames(r->Text("bodies"))) {
+    const int b = mj_name2id(m, mjOBJ_BODY, name.c_str());
+    if (b < 0) return r->Fail("bodies", name, "names of bodies of the model", "not a body");
+    add_body(b);
+  }
+  for (const std::string& name : SplitNames(r->Text("geoms"))) {
+    const int g = mj_name2id(m, mjOBJ_GEOM, name.c_str());
+    if (g < 0) return r->Fail("geoms", name, "names of geoms of the model", "not a geom");
+    geoms->insert(g);
+  }
+  if (geoms->empty()) {
+    return r->FailMessage(
+        "no geom is tagged; accepted: a body with <plugin instance=\"" + r->instance_name() +
+        "\"/>, or names in the 'geoms' or 'bodies' keys");
+  }
+  return true;
+}
+
+bool ReadCoefficients(ConfigReader* r, YieldCoefficients* c) {
+  const std::string medium = r->Text("medium");
+  const std::string presets = MediumPresetNames();
+  if (medium.empty()) return r->Fail("medium", "", "one of " + presets, "missing");
+  const MediumPreset* preset = FindMediumPreset(medium);
+  if (!preset) return r->Fail("medium", medium, "one of " + presets, "not a preset");
+  double phi = 0;
+  if (preset->phi_dependent) {
+    const std::string accepted = "a volume fraction in [" + Format(preset->phi_min) + ", " +
+                                 Format(preset->phi_max) + "] for medium '" + medium + "'";
+    if (!r->Has("phi")) return r->Fail("phi", "", accepted, "missing");
+    if (!r->Number("phi", 0, preset->phi_min, preset->phi_max, false, accepted.c_str(), &phi)) {
+      return false;
+    }
+  } else if (r->Has("phi")) {
+    std::string dependent;
+    for (const MediumPreset& p : MediumPresets()) {
+      if (p.phi_dependent) dependent += (dependent.empty() ? "" : ", ") + std::string(p.name);
+    }
+    return r->Fail("phi", r->Text("phi"),
+                   "no phi for medium '" + medium + "' (one packing state); media with phi: " +
+                       dependent,
+                   "not used");
+  }
+  *c = YieldCoefficientsAt(*preset, phi);
+  const char* stress = "a stress per depth > 0 in N/m^3 (1 N/cm^3 = 1e6 N/m^3)";
+  return r->Number("alpha_p", c->alpha_p, 0, kInf, true, stress, &c->alpha_p) &&
+         r->Number("alpha_d", c->alpha_d, 0, kInf, true, stress, &c->alpha_d) &&
+         r->Number("alpha_up", c->alpha_up, 0, kInf, true, stress, &c->alpha_up) &&
+         r->Number("friction", c->friction, 0, kInf, false, "a friction coefficient >= 0",
+                   &c->friction);
+}
+
+}  // namespace
+
+std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int instance) {
+  (void)d;
+  ConfigReader r(m, instance, kGranularPluginName);
+  std::unique_ptr<Granular> g(new Granular());
+  g->name_ = r.instance_name();
+
+  // mju_error, not a warning: while a model compiles, MuJoCo turns it into the load error, so the
+  // user sees this message (not a generic "init failed") from mj_loadXML or MjModel.from_xml_*.
+  const auto fail = [&r]() -> std::unique_ptr<Granular> {
+    mju_error("%s", r.error().c_str());
+    return nullptr;
+  };
+
+  const std::string model = r.Text("model");
+  if (!model.empty() && model != "yield") {
+    r.Fail("model", model, "yield", "not a force model");
+    return fail();
+  }
+  YieldCoefficients coefficients;
+  double element_size, v_reg;
+  int plane;
+  std::set<int> tagged;
+  if (!ReadCoefficients(&r, &coefficients) ||
+      !r.Number("element_size", kDefaultElementSize, 0, kInf, true, "a length > 0 in m",
+                &element_size) ||
+      !r.Number("regularization_speed", kDefaultRegularizationSpeed, 0, kInf, true,
+                "a speed > 0 in m/s", &v_reg) ||
+      !ReadSurface(m, &r, &g->surface_height_, &plane) || !ReadTags(m, instance, &r, &tagged)) {
+    return fail();
+  }
+
+  // Tagged geoms, grouped by body (std::set orders geom ids, and MuJoCo numbers a body's geoms
+  // contiguously, so sorting by body keeps each body's geoms together).
+  std::vector<std::pair<int, int>> order;
+  for (int geom : tagged) order.emplace_back(m->geom_bodyid[geom], geom);
+  std::sort(order.begin(), order.end());
+  long long total = 0;
+  for (const auto& [body, geom] : order) {
+    Shape shape;
+    if (!ToShape(m->geom_type[geom], &shape)) {
+      r.FailMessage(GeomLabel(m, geom) + " is a " + GeomTypeName(m->geom_type[geom]) +
+                    " and cannot be cut into surface elements; accepted types: box, sphere, "
+                    "capsule, cylinder, ellipsoid, mesh");
+      return fail();
+    }
+    if (plane >= 0 && Collides(m, geom, plane)) {
+      r.FailMessage(GeomLabel(m, geom) + " also collides with the surface plane '" +
+                    Name(m, mjOBJ_GEOM, plane) +
+                    "'; accepted: a visual bed plane (contype=\"0\" conaffinity=\"0\"), with an "
+                    "optional rigid floor below the bed");
+      return fail();
+    }
+    TriangleMesh mesh;
+    ShapeSpec spec;
+    spec.shape = shape;
+    spec.size = Eigen::Vector3d(m->geom_size[3 * geom], m->geom_size[3 * geom + 1],
+                                m->geom_size[3 * geom + 2]);
+    if (shape == Shape::kMesh) {
+      const int id = m->geom_dataid[geom];
+      const int v0 = m->mesh_vertadr[id], nv = m->mesh_vertnum[id];
+      const int f0 = m->mesh_faceadr[id], nf = m->mesh_facenum[id];
+      mesh.vertices.assign(m->mesh_vert + 3 * v0, m->mesh_vert + 3 * (v0 + nv));
+      mesh.faces.assign(m->mesh_face + 3 * f0, m->mesh_face + 3 * (f0 + nf));
+      spec.mesh = &mesh;
+    }
+    total += CountElements(spec, element_size);
+    if (total > kMaxElements) {
+      r.Fail("element_size", r.Has("element_size") ? r.Text("element_size") : Format(element_size),
+             "a size giving at most " + std::to_string(kMaxElements) + " elements in all",
+             "too fine (at " + GeomLabel(m, geom) + ")");
+      return fail();
+    }
+    TaggedGeom tg{geom, body, {}, {}};
+    std::string error;
+    if (!Discretize(spec, element_size, &tg.elements, &error)) {
+      r.FailMessage(GeomLabel(m, geom) + ": " + error);
+      return fail();
+    }
+    g->geoms_.push_back(std::move(tg));
+  }
+  g->law_ = std::make_unique<YieldLaw>(coefficients, v_reg);
+  return g;
+}
+
+void Granular::Compute(const mjModel* m, mjData* d) {
+  using RowMatrix = Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>;
+  const double h = surface_height_;
+  size_t i = 0;
+  while (i < geoms_.size()) {
+    const int body = geoms_[i].body;
+    const Eigen::Map<const Eigen::Vector3d> com(d->xipos + 3 * body);
+    Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+    bool any = false;
+    for (; i < geoms_.size() && geoms_[i].body == body; ++i) {
+      TaggedGeom& tg = geoms_[i];
+      tg.wrench = Wrench();
+      const int g = tg.geom;
+      GeomMotion motion;
+      motion.position = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g);
+      // Wholly above the surface: a bound check and nothing else.
+      if (motion.position.z() - m->geom_rbound[g] >= h) continue;
+      motion.rotation = Eigen::Map<const RowMatrix>(d->geom_xmat + 9 * g);
+      mjtNum vel[6];  // [angular, linear] at the geom centre, world frame
+      mj_objectVelocity(m, d, mjOBJ_GEOM, g, vel, 0);
+      motion.angular_velocity = Eigen::Map<const Eigen::Vector3d>(vel);
+      motion.linear_velocity = Eigen::Map<const Eigen::Vector3d>(vel + 3);
+      if (!motion.position.allFinite() || !motion.rotation.allFinite() ||
+          !motion.angular_velocity.allFinite() || !motion.linear_velocity.allFinite()) {
+        if (!warned_nonfinite_) {
+          warned_nonfinite_ = true;
+          mju_warning("%s instance '%s': non-finite state (NaN or Inf in qpos/qvel) at t = %g "
+                      "for %s; granular forces set to zero while it lasts",
+                      kGranularPluginName, name_.c_str(), d->time, GeomLabel(m, g).c_str());
+        }
+        for (TaggedGeom& other : geoms_) other.wrench = Wrench();
+        return;
+      }
+      tg.wrench = GeomForce(tg.elements, motion, h, *law_);
+      if (tg.wrench.active_elements == 0) continue;
+      any = true;
+      force += tg.wrench.force;
+      torque += tg.wrench.torque + (motion.position - com).cross(tg.wrench.force);
+    }
+    if (any) mj_applyFT(m, d, force.data(), torque.data(), com.data(), body, d->qfrc_passive);
+  }
+}
+
+Eigen::Vector3d Granular::NetForce() const {
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();
+  for (const TaggedGeom& tg : geoms_) f += tg.wrench.force;
+  return f;
+}
+
+long long Granular::element_count() const {
+  long long n = 0;
+  for (const TaggedGeom& tg : geoms_) n += static_cast<long long>(tg.elements.size());
+  return n;
+}
+
+const Granular* Granular::FromData(const mjModel* m, const mjData* d, int instance) {
+  if (instance < 0 || instance >= m->nplugin) return nullptr;
+  const mjpPlugin* p = mjp_getPluginAtSlot(m->plugin[instance]);
+  if (!p || std::string(p->name) != kGranularPluginName) return nullptr;
+  return reinterpret_cast<const Granular*>(d->plugin_data[instance]);
+}
+
+void Granular::RegisterPlugin() {
+  mjpPlugin plugin;
+  mjp_defaultPlugin(&plugin);
+  plugin.name = kGranularPluginName;
+  plugin.capabilityflags |= mjPLUGIN_PASSIVE;
+  plugin.nattribute = sizeof(kKeys) / sizeof(kKeys[0]);
+  plugin.attributes = kKeys;
+  plugin.nstate = +[](const mjModel*, int) { return 0; };
+  plugin.init = +[](const mjModel* m, mjData* d, int instance) {
+    std::unique_ptr<Granular> g = Granular::Create(m, d, instance);
+    if (!g) return -1;
+    d->plugin_data[instance] = reinterpret_cast<uintptr_t>(g.release());
+    return 0;
+  };
+  plugin.destroy = +[](mjData* d, int instance) {
+    delete reinterpret_cast<Granular*>(d->plugin_data[instance]);
+    d->plugin_data[instance] = 0;
+  };
+  plugin.reset = +[](const mjModel*, mjtNum*, void*, int) {};
+  plugin.compute = +[](const mjModel* m, mjData* d, int instance, int) {
+    auto* g = reinterpret_cast<Granular*>(d->plugin_data[instance]);
+    if (g) g->Compute(m, d);
+  };
+  mjp_registerPlugin(&plugin);
+}
+
+}  // namespace terradyn

@@ -1,0 +1,11 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_subdirectory(core)
+add_subdirectory(plugin)
+
+# Python: the plugin loads with mujoco.mj_loadPluginLibrary into the pinned wheel's MuJoCo.
+add_test(NAME python.plugin
+         COMMAND ${TERRADYN_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+set_tests_properties(python.plugin PROPERTIES
+  ENVIRONMENT "TERRADYN_PLUGIN=$<TARGET_FILE:terradyn>;TERRADYN_ROOT=${PROJECT_SOURCE_DIR}")

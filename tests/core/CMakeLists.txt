@@ -1,0 +1,5 @@
+# Unit tests of the physics core (no MuJoCo).
+add_executable(core_test
+  yield_law_test.cc)
+target_link_libraries(core_test PRIVATE terradyn_core GTest::gtest_main)
+gtest_discover_tests(core_test TEST_PREFIX core.)
