@@ -24,6 +24,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(cmake/TerradynMuJoCo.cmake)
+include(cmake/TerradynEmbed.cmake)
 # Binaries find exactly the libmujoco they were linked against without LD_LIBRARY_PATH.
 set(CMAKE_BUILD_RPATH "${TERRADYN_MUJOCO_LIBDIR}")
 set(CMAKE_INSTALL_RPATH "${TERRADYN_MUJOCO_LIBDIR}")

@@ -1,1 +1,8 @@
+add_library(terradyn_app STATIC common/app.cc)
+target_link_libraries(terradyn_app PUBLIC terradyn::mujoco)
+target_include_directories(terradyn_app PUBLIC ${PROJECT_SOURCE_DIR})
 
+# Fig. 1C: penetration force vs depth and alpha_p vs phi.
+add_executable(terradyn_penetration penetration/penetration.cc)
+terradyn_embed(terradyn_penetration kPenetrationScene ${PROJECT_SOURCE_DIR}/scenes/penetration.xml)
+target_link_libraries(terradyn_penetration PRIVATE terradyn terradyn_app)

@@ -1,0 +1,138 @@
+#include "apps/common/app.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <mujoco/mjplugin.h>
+
+namespace terradyn::app {
+namespace {
+std::string g_app = "terradyn";
+}  // namespace
+
+void Die(const std::string& message) {
+  std::fprintf(stderr, "%s: error: %s\n", g_app.c_str(), message.c_str());
+  std::exit(2);
+}
+
+Options::Options(std::string app, std::map<std::string, Spec> spec, int argc, char** argv)
+    : app_(std::move(app)), spec_(std::move(spec)) {
+  g_app = app_;
+  for (const auto& [key, s] : spec_) values_[key] = s.fallback;
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      std::printf("usage: %s [--key value ...]\n", app_.c_str());
+      for (const auto& [key, s] : spec_) {
+        std::printf("  --%-14s %s (default: %s)\n", key.c_str(), s.help.c_str(),
+                    s.fallback.empty() ? "none" : s.fallback.c_str());
+      }
+      std::exit(0);
+    }
+    std::string accepted;
+    for (const auto& [key, s] : spec_) accepted += (accepted.empty() ? "--" : ", --") + key;
+    if (arg.rfind("--", 0) != 0 || !spec_.count(arg.substr(2))) {
+      Die("unknown option '" + arg + "'; accepted: " + accepted);
+    }
+    if (i + 1 >= argc) Die("option '" + arg + "' needs a value");
+    values_[arg.substr(2)] = argv[++i];
+  }
+}
+
+std::string Options::Text(const std::string& key) const { return values_.at(key); }
+
+namespace {
+bool ParseFinite(const std::string& text, double* out) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) return false;
+  *out = v;
+  return true;
+}
+}  // namespace
+
+double Options::Number(const std::string& key) const {
+  double v;
+  if (!ParseFinite(Text(key), &v)) {
+    Die("option --" + key + " = '" + Text(key) + "' is not a number; accepted: a finite number");
+  }
+  return v;
+}
+
+double Options::Positive(const std::string& key) const {
+  const double v = Number(key);
+  if (!(v > 0)) Die("option --" + key + " = '" + Text(key) + "'; accepted: a number > 0");
+  return v;
+}
+
+std::vector<double> Options::Numbers(const std::string& key) const {
+  std::vector<double> out;
+  std::stringstream in(Text(key));
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    double v;
+    if (!ParseFinite(item, &v)) {
+      Die("option --" + key + " = '" + Text(key) + "': '" + item +
+          "' is not a number; accepted: comma-separated numbers");
+    }
+    out.push_back(v);
+  }
+  if (out.empty()) Die("option --" + key + " is empty; accepted: comma-separated numbers");
+  return out;
+}
+
+std::string SetPluginConfig(const std::string& xml, const std::string& key,
+                            const std::string& value) {
+  std::smatch match;
+  const std::regex existing("<config\\s+key=\"" + key + "\"\\s+value=\"([^\"]*)\"");
+  if (std::regex_search(xml, match, existing)) {
+    const size_t start = static_cast<size_t>(match.position(1));
+    return xml.substr(0, start) + value + xml.substr(start + match.length(1));
+  }
+  const std::regex instance("<instance[^>]*>");
+  if (!std::regex_search(xml, match, instance)) return xml;
+  const size_t end = static_cast<size_t>(match.position(0) + match.length(0));
+  return xml.substr(0, end) + "<config key=\"" + key + "\" value=\"" + value + "\"/>" +
+         xml.substr(end);
+}
+
+mjModel* LoadModelFromText(const std::string& xml, const std::string& label) {
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
+  const std::string file = "scene.xml";
+  mj_addBufferVFS(&vfs, file.c_str(), xml.data(), static_cast<int>(xml.size()));
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(file.c_str(), &vfs, error, sizeof(error));
+  mj_deleteVFS(&vfs);
+  if (!m) Die("cannot load " + label + ": " + error);
+  return m;
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) Die("cannot read '" + path + "'");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void MakeFolder(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (ec) Die("cannot create folder '" + path + "': " + ec.message());
+}
+
+int FindPluginInstance(const mjModel* m, const char* plugin_name) {
+  for (int i = 0; i < m->nplugin; ++i) {
+    const mjpPlugin* p = mjp_getPluginAtSlot(m->plugin[i]);
+    if (p && std::string(p->name) == plugin_name) return i;
+  }
+  Die(std::string("the scene has no ") + plugin_name + " instance");
+}
+
+}  // namespace terradyn::app
