@@ -1,0 +1,136 @@
+// Every kind of bad input makes the model fail to load with one message naming the instance, the
+// key, the value and what is accepted.
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/plugin/test_util.h"
+
+namespace terradyn::testing {
+namespace {
+
+constexpr char kPlate[] = R"(
+    <body name="plate" pos="0 0 0.1"><plugin instance="bed"/><joint type="slide" axis="0 0 1"/>
+      <geom name="plate" type="box" size="0.02 0.02 0.002" mass="0.1"/></body>
+    <body name="other" pos="0.5 0 0.1"><joint type="slide" axis="0 0 1"/>
+      <geom name="other" type="sphere" size="0.01" mass="0.1"/></body>)";
+
+std::string Config(const std::string& extra, const std::string& medium = "poppy_seeds_loose",
+                   const std::string& surface = "bed") {
+  std::string c;
+  if (!medium.empty()) c += "<config key=\"medium\" value=\"" + medium + "\"/>";
+  if (!surface.empty()) c += "<config key=\"surface\" value=\"" + surface + "\"/>";
+  return c + extra;
+}
+
+struct BadCase {
+  const char* name;
+  std::string config;
+  std::string bodies;
+  std::vector<std::string> expect;  // substrings of the error, beyond the instance name
+};
+
+std::vector<BadCase> Cases() {
+  const std::string kv = "<config key=\"";
+  const auto key = [&](const std::string& k, const std::string& v) {
+    return kv + k + "\" value=\"" + v + "\"/>";
+  };
+  return {
+      {"unknown_preset", Config("", "gravel"), kPlate,
+       {"'medium'", "'gravel'", "accepted", "poppy_seeds", "glass_beads_3mm"}},
+      {"missing_medium", Config("", ""), kPlate, {"'medium'", "missing", "poppy_seeds"}},
+      {"unknown_model", Config(key("model", "dem")), kPlate, {"'model'", "'dem'", "yield"}},
+      {"unparsable_phi", Config(key("phi", "0.6x"), "poppy_seeds"), kPlate,
+       {"'phi'", "'0.6x'", "not a number", "[0.58, 0.64]"}},
+      {"phi_out_of_range", Config(key("phi", "0.70"), "poppy_seeds"), kPlate,
+       {"'phi'", "'0.70'", "out of range", "[0.58, 0.64]"}},
+      {"phi_missing", Config("", "poppy_seeds"), kPlate, {"'phi'", "missing", "[0.58, 0.64]"}},
+      {"phi_for_fixed_medium", Config(key("phi", "0.6"), "glass_beads_3mm"), kPlate,
+       {"'phi'", "'0.6'", "not used", "poppy_seeds"}},
+      {"negative_element_size", Config(key("element_size", "-0.01")), kPlate,
+       {"'element_size'", "'-0.01'", "out of range", "> 0"}},
+      {"element_size_too_fine", Config(key("element_size", "1e-5")), kPlate,
+       {"'element_size'", "'1e-5'", "too fine"}},
+      {"zero_regularization_speed", Config(key("regularization_speed", "0")), kPlate,
+       {"'regularization_speed'", "'0'", "> 0"}},
+      {"nan_alpha_p", Config(key("alpha_p", "nan")), kPlate,
+       {"'alpha_p'", "'nan'", "not a number"}},
+      {"negative_alpha_d", Config(key("alpha_d", "-3")), kPlate, {"'alpha_d'", "'-3'", "> 0"}},
+      {"negative_friction", Config(key("friction", "-0.1")), kPlate,
+       {"'friction'", "'-0.1'", ">= 0"}},
+      {"unknown_geom", Config(key("geoms", "plate nosuchgeom")), kPlate,
+       {"'geoms'", "'nosuchgeom'", "not a geom"}},
+      {"unknown_body", Config(key("bodies", "ghost")), kPlate,
+       {"'bodies'", "'ghost'", "not a body"}},
+      {"tagged_plane", Config(key("geoms", "bed")), kPlate,
+       {"geom 'bed'", "plane", "accepted types"}},
+      {"missing_surface", Config("", "poppy_seeds_loose", ""), kPlate, {"'surface'", "missing"}},
+      {"surface_unknown_name", Config("", "poppy_seeds_loose", "sea"), kPlate,
+       {"'surface'", "'sea'", "neither a number nor a geom name"}},
+      {"surface_not_a_plane", Config("", "poppy_seeds_loose", "other"), kPlate,
+       {"'surface'", "'other'", "sphere geom, not a plane"}},
+      {"surface_ambiguous", Config("", "poppy_seeds_loose", "0.25"),
+       std::string(kPlate) + R"(<geom name="0.25" type="plane" size="1 1 0.1" pos="0 0 -1"/>)",
+       {"'surface'", "'0.25'", "ambiguous"}},
+      {"surface_tilted", Config("", "poppy_seeds_loose", "slope"),
+       std::string(kPlate) +
+           R"(<geom name="slope" type="plane" size="1 1 0.1" euler="0.3 0 0" contype="0"
+                    conaffinity="0"/>)",
+       {"'surface'", "'slope'", "not horizontal"}},
+      {"collides_with_surface", Config("", "poppy_seeds_loose", "rigid"),
+       std::string(kPlate) + R"(<geom name="rigid" type="plane" size="1 1 0.1" pos="0 0 -0.2"/>)",
+       {"geom 'plate'", "collides with the surface plane 'rigid'", "contype=\"0\""}},
+      {"nothing_tagged", Config(""),
+       R"(<body name="plate" pos="0 0 0.1"><joint type="slide" axis="0 0 1"/>
+            <geom type="box" size="0.02 0.02 0.002" mass="0.1"/></body>)",
+       {"no geom is tagged", "<plugin instance=\"bed\"/>"}},
+  };
+}
+
+// A plane on a moving body is refused by MuJoCo itself ("plane only allowed in static bodies");
+// the plugin's own check for it stays as a guard.
+
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+
+class BadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadInput, FailsToLoadWithOneClearMessage) {
+  const BadCase& c = GetParam();
+  std::string error;
+  mjModel* m = LoadXml(Scene(c.config, c.bodies), &error);
+  EXPECT_EQ(m, nullptr) << "model loaded although the input is bad";
+  if (m) mj_deleteModel(m);
+  EXPECT_NE(error.find("terradyn.granular instance 'bed'"), std::string::npos) << error;
+  for (const std::string& s : c.expect) {
+    EXPECT_NE(error.find(s), std::string::npos) << "missing '" << s << "' in: " << error;
+  }
+  // One message: the instance is named once.
+  const std::string tag = "terradyn.granular instance";
+  EXPECT_EQ(error.find(tag), error.rfind(tag)) << error;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllCases, BadInput, ::testing::ValuesIn(Cases()),
+                         [](const ::testing::TestParamInfo<BadCase>& param_info) {
+                           return std::string(param_info.param.name);
+                         });
+
+TEST(BadInputMuJoCo, UnknownConfigKeyIsRejectedByMuJoCo) {
+  std::string error;
+  mjModel* m = LoadXml(Scene(Config("<config key=\"stiffness\" value=\"1\"/>"), kPlate), &error);
+  EXPECT_EQ(m, nullptr);
+  if (m) mj_deleteModel(m);
+  EXPECT_NE(error.find("stiffness"), std::string::npos) << error;
+}
+
+TEST(BadInputMuJoCo, GoodConfigLoads) {
+  std::string error;
+  mjModel* m = LoadXml(Scene(Config(""), kPlate), &error);
+  ASSERT_NE(m, nullptr) << error;
+  mj_deleteModel(m);
+}
+
+}  // namespace
+}  // namespace terradyn::testing
