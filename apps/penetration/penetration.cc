@@ -114,12 +114,14 @@ int Main(int argc, char** argv) {
   }
 
   std::ofstream curve_csv(out + "/force_vs_depth.csv");
+  curve_csv.precision(10);
   curve_csv << "phi,depth_m,force_N\n";
   for (const Run& r : runs) {
     if (std::find(curves.begin(), curves.end(), r.phi) == curves.end()) continue;
     for (const Sample& s : r.samples) curve_csv << r.phi << ',' << s.depth << ',' << s.force << '\n';
   }
   std::ofstream alpha_csv(out + "/alpha_vs_phi.csv");
+  alpha_csv.precision(10);
   alpha_csv << "phi,alpha_p_measured_N_per_m3,alpha_p_medium_N_per_m3,r2\n";
 
   const MediumPreset* preset = FindMediumPreset("poppy_seeds");
