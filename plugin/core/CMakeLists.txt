@@ -3,6 +3,8 @@ add_library(terradyn_core STATIC
   geom_force.cc
   medium.cc
   surface_elements.cc
+  rft3d_law.cc
+  rft_law.cc
   yield_law.cc)
 target_include_directories(terradyn_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(terradyn_core PUBLIC Eigen3::Eigen)

@@ -19,6 +19,16 @@ struct YieldCoefficients {
   double friction = 0;  // intruder-grain friction coefficient, dimensionless
 };
 
+// Li, Zhang & Goldman (2013) Fourier coefficients of alpha_x, alpha_z (physics reference,
+// section 3), in N/m^3: either the generic set times a medium's scale factor zeta, or a medium's
+// own fitted row.
+struct RftCoefficients {
+  double a00, a10, b11, b01, bm11, c11, c01, cm11, d10;
+};
+
+// The generic set times zeta (N/m^3).
+RftCoefficients GenericRft(double zeta);
+
 // A medium preset. Presets whose coefficients vary with the volume fraction phi interpolate
 // linearly between two anchors and accept phi in [phi_min, phi_max]; the others have one state.
 struct MediumPreset {
@@ -28,6 +38,8 @@ struct MediumPreset {
   double phi_min, phi_max;  // accepted phi (phi_dependent only)
   double phi_a, phi_b;      // phi of the two anchors (phi_dependent only)
   YieldCoefficients at_a, at_b;
+  RftCoefficients rft_a, rft_b;  // the RFT coefficients at the two anchors
+  double bulk_density;           // kg/m^3, for the dynamic (inertial) term
 };
 
 // The preset with this name, or nullptr.
@@ -42,6 +54,9 @@ std::string MediumPresetNames();
 // Coefficients of a preset at volume fraction phi (ignored unless the preset is phi_dependent;
 // the caller checks the range). Linear in phi through the two anchors.
 YieldCoefficients YieldCoefficientsAt(const MediumPreset& preset, double phi);
+
+// RFT coefficients of a preset at phi (linear in phi through the anchors, like the yield ones).
+RftCoefficients RftCoefficientsAt(const MediumPreset& preset, double phi);
 
 }  // namespace terradyn
 

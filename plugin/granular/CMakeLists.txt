@@ -1,6 +1,7 @@
 # libterradyn: the MuJoCo plugin library (registers terradyn.granular when loaded).
 add_library(terradyn SHARED
   config.cc
+  force_model.cc
   granular.cc
   register.cc)
 target_link_libraries(terradyn PUBLIC terradyn_core terradyn::mujoco)

@@ -10,18 +10,22 @@
 #include <Eigen/Core>
 #include <mujoco/mjplugin.h>
 
-#include "plugin/core/medium.h"
-#include "plugin/core/yield_law.h"
 #include "plugin/granular/config.h"
+#include "plugin/granular/force_model.h"
 
 namespace terradyn {
 namespace {
 
-// Config keys, in the order of the README's table.
-constexpr const char* kKeys[] = {
-    "model",    "medium",  "phi",   "alpha_p",      "alpha_d",
-    "alpha_up", "friction", "surface", "geoms",     "bodies",
-    "element_size", "regularization_speed"};
+// Config keys: the common ones and every model's (attributes must outlive registration:
+// MuJoCo copies them).
+const std::vector<const char*>& AllKeys() {
+  static const std::vector<const char*> keys = [] {
+    std::vector<const char*> all = CommonKeys();
+    all.insert(all.end(), ModelKeys().begin(), ModelKeys().end());
+    return all;
+  }();
+  return keys;
+}
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -146,39 +150,6 @@ bool ReadTags(const mjModel* m, int instance, ConfigReader* r, std::set<int>* ge
   return true;
 }
 
-bool ReadCoefficients(ConfigReader* r, YieldCoefficients* c) {
-  const std::string medium = r->Text("medium");
-  const std::string presets = MediumPresetNames();
-  if (medium.empty()) return r->Fail("medium", "", "one of " + presets, "missing");
-  const MediumPreset* preset = FindMediumPreset(medium);
-  if (!preset) return r->Fail("medium", medium, "one of " + presets, "not a preset");
-  double phi = 0;
-  if (preset->phi_dependent) {
-    const std::string accepted = "a volume fraction in [" + Format(preset->phi_min) + ", " +
-                                 Format(preset->phi_max) + "] for medium '" + medium + "'";
-    if (!r->Has("phi")) return r->Fail("phi", "", accepted, "missing");
-    if (!r->Number("phi", 0, preset->phi_min, preset->phi_max, false, accepted.c_str(), &phi)) {
-      return false;
-    }
-  } else if (r->Has("phi")) {
-    std::string dependent;
-    for (const MediumPreset& p : MediumPresets()) {
-      if (p.phi_dependent) dependent += (dependent.empty() ? "" : ", ") + std::string(p.name);
-    }
-    return r->Fail("phi", r->Text("phi"),
-                   "no phi for medium '" + medium + "' (one packing state); media with phi: " +
-                       dependent,
-                   "not used");
-  }
-  *c = YieldCoefficientsAt(*preset, phi);
-  const char* stress = "a stress per depth > 0 in N/m^3 (1 N/cm^3 = 1e6 N/m^3)";
-  return r->Number("alpha_p", c->alpha_p, 0, kInf, true, stress, &c->alpha_p) &&
-         r->Number("alpha_d", c->alpha_d, 0, kInf, true, stress, &c->alpha_d) &&
-         r->Number("alpha_up", c->alpha_up, 0, kInf, true, stress, &c->alpha_up) &&
-         r->Number("friction", c->friction, 0, kInf, false, "a friction coefficient >= 0",
-                   &c->friction);
-}
-
 }  // namespace
 
 std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int instance) {
@@ -194,20 +165,17 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
     return nullptr;
   };
 
-  const std::string model = r.Text("model");
-  if (!model.empty() && model != "yield") {
-    r.Fail("model", model, "yield", "not a force model");
-    return fail();
-  }
-  YieldCoefficients coefficients;
   double element_size, v_reg;
   int plane;
   std::set<int> tagged;
-  if (!ReadCoefficients(&r, &coefficients) ||
+  if (!r.Number("regularization_speed", kDefaultRegularizationSpeed, 0, kInf, true,
+                "a speed > 0 in m/s", &v_reg)) {
+    return fail();
+  }
+  g->law_ = ReadForceModel(&r, v_reg, &g->model_);
+  if (!g->law_ ||
       !r.Number("element_size", kDefaultElementSize, 0, kInf, true, "a length > 0 in m",
                 &element_size) ||
-      !r.Number("regularization_speed", kDefaultRegularizationSpeed, 0, kInf, true,
-                "a speed > 0 in m/s", &v_reg) ||
       !ReadSurface(m, &r, &g->surface_height_, &plane) || !ReadTags(m, instance, &r, &tagged)) {
     return fail();
   }
@@ -261,7 +229,6 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
     }
     g->geoms_.push_back(std::move(tg));
   }
-  g->law_ = std::make_unique<YieldLaw>(coefficients, v_reg);
   return g;
 }
 
@@ -332,8 +299,8 @@ void Granular::RegisterPlugin() {
   mjp_defaultPlugin(&plugin);
   plugin.name = kGranularPluginName;
   plugin.capabilityflags |= mjPLUGIN_PASSIVE;
-  plugin.nattribute = sizeof(kKeys) / sizeof(kKeys[0]);
-  plugin.attributes = kKeys;
+  plugin.nattribute = static_cast<int>(AllKeys().size());
+  plugin.attributes = AllKeys().data();
   plugin.nstate = +[](const mjModel*, int) { return 0; };
   plugin.init = +[](const mjModel* m, mjData* d, int instance) {
     std::unique_ptr<Granular> g = Granular::Create(m, d, instance);

@@ -53,6 +53,7 @@ class Granular {
   const std::vector<TaggedGeom>& geoms() const { return geoms_; }
   double surface_height() const { return surface_height_; }
   const std::string& name() const { return name_; }
+  const std::string& model() const { return model_; }
   // Sum of the last forces over all tagged geoms (N, world frame).
   Eigen::Vector3d NetForce() const;
   long long element_count() const;
@@ -61,6 +62,7 @@ class Granular {
   Granular() = default;
 
   std::string name_;
+  std::string model_;
   std::unique_ptr<ForceLaw> law_;
   double surface_height_ = 0;
   std::vector<TaggedGeom> geoms_;  // grouped by body

@@ -1,0 +1,129 @@
+#include "plugin/core/rft3d_law.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace terradyn {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kGravity = 9.81;  // m/s^2
+
+// Coefficients of f1, f2, f3 (Agarwal, Goldman & Kamrin 2023), as two independent public codes
+// give them [code]. One other public code has c2[16] = 0.18519 and c3[15] = -0.20770; with those a
+// plate pulled upward is pushed up (energy injected), so they are not used.
+constexpr double kC1[20] = {0.00212,  -0.02320, -0.20890, -0.43083, -0.00259, 0.48872, -0.00415,
+                            0.07204,  -0.02750, -0.08772, 0.01992,  -0.45961, 0.40799, -0.10107,
+                            -0.06576, 0.05664,  -0.09269, 0.01892,  0.01033,  0.15120};
+constexpr double kC2[20] = {-0.06796, -0.10941, 0.04725,  -0.06914, -0.05835, -0.65880, -0.11985,
+                            -0.25739, -0.26834, 0.02692,  -0.00736, 0.63758,  0.08997,  0.21069,
+                            0.04748,  0.20406,  0.18589,  0.04934,  0.13527,  -0.33207};
+constexpr double kC3[20] = {-0.02634, -0.03436, 0.45256,  0.00835,  0.02553, -1.31290, -0.05532,
+                            0.06790,  -0.16404, 0.02287,  0.02927,  0.95406, -0.00131, -0.11028,
+                            0.01487,  -0.02730, 0.10911,  -0.04097, 0.07881, -0.27519};
+
+bool Horizontal(const Eigen::Vector3d& a, Eigen::Vector3d* out) {
+  const double h = std::hypot(a.x(), a.y());
+  if (!(h > 1e-12)) return false;
+  *out = Eigen::Vector3d(a.x() / h, a.y() / h, 0);
+  return true;
+}
+
+}  // namespace
+
+Eigen::Vector3d ResistivePart(const Eigen::Vector3d& alpha, const Eigen::Vector3d& n,
+                              const Eigen::Vector3d& u, double surface_friction) {
+  // Dry grains carry no tension: the normal stress is clamped to compression. Where the fit
+  // crosses zero (slow upward or grazing motion, |alpha| ~ 1e-3) its sign can flip; the clamp
+  // removes that.
+  const double an = alpha.dot(n);
+  const Eigen::Vector3d alpha_t = alpha - an * n;
+  const double compression = std::min(an, 0.0);
+  // Friction cone with the intruder's surface friction (Agarwal 2023).
+  const double tt = alpha_t.norm();
+  const double limit = surface_friction * -compression;
+  const double cap = tt > limit ? (tt > 0 ? limit / tt : 0.0) : 1.0;
+  Eigen::Vector3d t = compression * n + cap * alpha_t;
+  // Safeguard: a fitted tangential part that still has a component along the motion is
+  // projected out, so that t . u <= 0 holds for every direction (the test grid counts how often).
+  const double along = t.dot(u);
+  if (along > 0) t -= along * u;
+  return t;
+}
+
+double Rft3dScale(double critical_density, double internal_friction) {
+  const double mu = internal_friction;
+  return critical_density * kGravity * (894 * mu * mu * mu - 386 * mu * mu + 89 * mu);
+}
+
+Eigen::Vector3d Rft3dGenericAlpha(const Eigen::Vector3d& n, const Eigen::Vector3d& u) {
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d r;
+  if (!Horizontal(u, &r) && !Horizontal(n, &r)) r = Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d theta = z.cross(r);
+  const double nr = n.dot(r), nz = std::clamp(n.z(), -1.0, 1.0);
+  const double a = std::acos(nz);
+  const double beta = nr >= 0 ? (nz >= 0 ? -a : kPi - a) : (nz >= 0 ? a : -kPi + a);
+  const double ur = std::clamp(u.dot(r), -1.0, 1.0);
+  const double gamma = u.z() > 0 ? -std::acos(ur) : std::acos(ur);
+  const double nt = n.dot(theta);
+  const double psi = (std::abs(nr) > 1e-12 || std::abs(nt) > 1e-12) ? std::atan2(nt, nr) : 0.0;
+
+  const double sb = std::sin(beta), cb = std::cos(beta), sg = std::sin(gamma),
+               cg = std::cos(gamma), sp = std::sin(psi), cp = std::cos(psi);
+  const double x1 = sg, x2 = cb, x3 = cp * cg * sb + sg * cb;
+  const double T[20] = {1,
+                        x1,
+                        x2,
+                        x3,
+                        x1 * x1,
+                        x2 * x2,
+                        x3 * x3,
+                        x1 * x2,
+                        x2 * x3,
+                        x3 * x1,
+                        x1 * x1 * x1,
+                        x2 * x2 * x2,
+                        x3 * x3 * x3,
+                        x1 * x2 * x2,
+                        x2 * x1 * x1,
+                        x2 * x3 * x3,
+                        x3 * x2 * x2,
+                        x3 * x1 * x1,
+                        x1 * x3 * x3,
+                        x1 * x2 * x3};
+  double f1 = 0, f2 = 0, f3 = 0;
+  for (int i = 0; i < 20; ++i) {
+    f1 += T[i] * kC1[i];
+    f2 += T[i] * kC2[i];
+    f3 += T[i] * kC3[i];
+  }
+  const double ar = f1 * sb * cp + f2 * cg, at = f1 * sb * sp, az = -f1 * cb - f2 * sg - f3;
+  return ar * r + at * theta + az * z;
+}
+
+Rft3dLaw::Rft3dLaw(double xi_n, double surface_friction, double regularization_speed,
+                   DynamicTerm dynamic)
+    : xi_n_(xi_n), mu_s_(surface_friction), v_reg_(regularization_speed), dynamic_(dynamic) {}
+
+Eigen::Vector3d Rft3dLaw::Traction(const Eigen::Vector3d& n, const Eigen::Vector3d& v,
+                                   double depth) const {
+  const double speed2 = v.squaredNorm();
+  if (!(speed2 > 0)) return Eigen::Vector3d::Zero();
+  const double speed = std::sqrt(speed2);
+  const Eigen::Vector3d u = v / speed;
+  const double un = n.dot(u);
+  if (!(un > 0)) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d alpha = Rft3dGenericAlpha(n, u);
+  const Eigen::Vector3d t_unit = ResistivePart(alpha, n, u, mu_s_);
+  const double ratio = speed / v_reg_;
+  Eigen::Vector3d t =
+      (xi_n_ * depth * (ratio < 20 ? std::tanh(ratio) : 1.0)) * t_unit;
+  if (dynamic_.lambda > 0) {
+    const double vn = un * speed;
+    t -= dynamic_.lambda * dynamic_.density * vn * vn * n;
+  }
+  return t;
+}
+
+}  // namespace terradyn

@@ -1,0 +1,90 @@
+#include "plugin/core/rft_law.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace terradyn {
+namespace {
+
+// Unit horizontal direction of a vector, or false when it is (nearly) vertical.
+bool Horizontal(const Eigen::Vector3d& a, Eigen::Vector3d* out) {
+  const double h = std::hypot(a.x(), a.y());
+  if (!(h > 1e-12)) return false;
+  *out = Eigen::Vector3d(a.x() / h, a.y() / h, 0);
+  return true;
+}
+
+}  // namespace
+
+Alpha2d LiAlpha(const RftCoefficients& c, double beta, double gamma) {
+  const double b2 = 2 * beta;
+  return {c.c01 * std::cos(gamma) + c.c11 * std::cos(b2 + gamma) + c.cm11 * std::cos(gamma - b2) +
+              c.d10 * std::sin(b2),
+          c.a00 + c.a10 * std::cos(b2) + c.b01 * std::sin(gamma) + c.b11 * std::sin(b2 + gamma) +
+              c.bm11 * std::sin(gamma - b2)};
+}
+
+// Treers, Cao & Stuart (2021), fitted weights [code: the authors' repository].
+double TreersInPlaneWeight(double v) {
+  v = std::clamp(v, 0.0, 1.0);
+  return 1.993927 * (std::atanh(1.611468 * v - 0.973746) + std::atanh(0.973746)) / 5.810836;
+}
+
+double TreersSidewaysWeight(double v) {
+  v = std::clamp(v, 0.0, 1.0);
+  return 0.440850 * (std::tanh(3.62264 * v - 1.60911) + std::tanh(1.60911)) / 0.832325;
+}
+
+RftLaw::RftLaw(const RftCoefficients& coefficients, double regularization_speed,
+               DynamicTerm dynamic)
+    : c_(coefficients), v_reg_(regularization_speed), dynamic_(dynamic) {}
+
+Eigen::Vector3d RftLaw::Traction(const Eigen::Vector3d& n, const Eigen::Vector3d& v,
+                                 double depth) const {
+  const double speed2 = v.squaredNorm();
+  if (!(speed2 > 0)) return Eigen::Vector3d::Zero();
+  const double speed = std::sqrt(speed2);
+  const Eigen::Vector3d u = v / speed;
+  const double un = n.dot(u);
+  if (!(un > 0)) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+
+  // The element's vertical plane: spanned by z and e, the horizontal direction of the normal
+  // (of the velocity when the normal is vertical; any when both are).
+  Eigen::Vector3d e;
+  if (!Horizontal(n, &e) && !Horizontal(u, &e)) e = Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d side = z.cross(e);
+  const double us = u.dot(side);
+  const Eigen::Vector3d up = u - us * side;  // in-plane part of the unit velocity
+  const double wp = up.norm(), ws = std::abs(us);
+
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();
+  if (wp > 1e-12) {
+    // In-plane 2D RFT. r: horizontal direction of the in-plane motion (of e when it is vertical).
+    const double ur = up.dot(e);
+    const Eigen::Vector3d r = ur < 0 ? Eigen::Vector3d(-e) : e;
+    const double gamma = std::atan2(-up.z(), std::abs(ur));  // > 0 moving down
+    // Attack angle from the normal's in-plane components (n lies in the plane): the tangent
+    // (n_z, -n_r), taken with a non-negative r component.
+    const double nr = n.dot(r), nz = n.z();
+    double tr = nz, tz = -nr;
+    if (tr < 0 || (tr == 0 && tz < 0)) tr = -tr, tz = -tz;
+    const double beta = std::atan2(tz, tr);
+    const Alpha2d a = LiAlpha(c_, beta, gamma);
+    t += TreersInPlaneWeight(wp) * (-a.x * r + a.z * z);
+  }
+  if (ws > 1e-12) {
+    // Sideways drag along the element's horizontal tangent, alpha_x(0, 0) of the 2D set.
+    const double alpha_s = c_.c01 + c_.c11 + c_.cm11;
+    t -= TreersSidewaysWeight(ws) * alpha_s * (us > 0 ? side : Eigen::Vector3d(-side));
+  }
+  const double ratio = speed / v_reg_;
+  t *= depth * (ratio < 20 ? std::tanh(ratio) : 1.0);
+  if (dynamic_.lambda > 0) {
+    const double vn = un * speed;
+    t -= dynamic_.lambda * dynamic_.density * vn * vn * n;
+  }
+  return t;
+}
+
+}  // namespace terradyn
