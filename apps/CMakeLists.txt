@@ -1,4 +1,4 @@
-add_library(terradyn_app STATIC common/app.cc)
+add_library(terradyn_app STATIC common/app.cc common/scene.cc)
 target_link_libraries(terradyn_app PUBLIC terradyn::mujoco)
 target_include_directories(terradyn_app PUBLIC ${PROJECT_SOURCE_DIR})
 
@@ -6,3 +6,11 @@ target_include_directories(terradyn_app PUBLIC ${PROJECT_SOURCE_DIR})
 add_executable(terradyn_penetration penetration/penetration.cc)
 terradyn_embed(terradyn_penetration kPenetrationScene ${PROJECT_SOURCE_DIR}/scenes/penetration.xml)
 target_link_libraries(terradyn_penetration PRIVATE terradyn terradyn_app)
+
+# Fig. 4: drag-induced lift on a cylinder and a half-cylinder, plate stress vs tangent angle.
+add_executable(terradyn_lift lift/lift.cc)
+target_link_libraries(terradyn_lift PRIVATE terradyn terradyn_app)
+
+# Force and torque on one geom from the command line.
+add_executable(terradyn_force force/force.cc)
+target_link_libraries(terradyn_force PRIVATE terradyn terradyn_app)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -50,6 +51,26 @@ TEST(Plugin, PenetrationForceMatchesAlphaPAz) {
     mj_forward(l.m, l.d);
     EXPECT_NEAR(l.d->qfrc_passive[0], kAlphaP * area * depth, 1e-3 * kAlphaP * area * depth)
         << "depth " << depth;
+  }
+}
+
+TEST(Plugin, RftModelsGiveTheirPlateLawsThroughMuJoCo) {
+  // rft with the generic set: a horizontal plate pushed down feels zeta A z (Li 2013: alpha_z(0,
+  // 90 deg) = 1); rft3d: 0.875 xi_n A z (Agarwal 2023), with xi_n from critical density and
+  // internal friction.
+  const double area = 0.04 * 0.06, depth = 0.04, zeta = 3e5;
+  const double xi_n = 638 * 9.81 * (894 * 0.45 * 0.45 * 0.45 - 386 * 0.45 * 0.45 + 89 * 0.45);
+  const std::string rft = R"(<config key="model" value="rft"/><config key="zeta" value="3e5"/>)";
+  const std::string rft3d = R"(<config key="model" value="rft3d"/>
+      <config key="critical_density" value="638"/><config key="internal_friction" value="0.45"/>)";
+  for (const auto& [extra, expected] :
+       {std::pair{rft, zeta * area * depth}, std::pair{rft3d, 0.875 * xi_n * area * depth}}) {
+    Loaded l;
+    ASSERT_NO_FATAL_FAILURE(Load(Scene(kConfig + extra, kPlate), &l));
+    l.d->qpos[0] = 0.002 - depth;
+    l.d->qvel[0] = -0.05;
+    mj_forward(l.m, l.d);
+    EXPECT_NEAR(l.d->qfrc_passive[0], expected, 1e-3 * expected) << extra;
   }
 }
 
