@@ -3,6 +3,9 @@ include(GoogleTest)
 
 add_subdirectory(core)
 add_subdirectory(plugin)
+if(TERRADYN_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()
 
 # Python: the plugin loads with mujoco.mj_loadPluginLibrary into the pinned wheel's MuJoCo.
 add_test(NAME python.plugin

@@ -16,12 +16,18 @@ bool Horizontal(const Eigen::Vector3d& a, Eigen::Vector3d* out) {
 
 }  // namespace
 
+Alpha2d LiAlphaTrig(const RftCoefficients& c, double cos2b, double sin2b, double cosg,
+                    double sing) {
+  // cos(2b + g), sin(2b + g), cos(g - 2b), sin(g - 2b) by the angle-sum identities.
+  const double cos_sum = cos2b * cosg - sin2b * sing, sin_sum = sin2b * cosg + cos2b * sing;
+  const double cos_diff = cosg * cos2b + sing * sin2b, sin_diff = sing * cos2b - cosg * sin2b;
+  return {c.c01 * cosg + c.c11 * cos_sum + c.cm11 * cos_diff + c.d10 * sin2b,
+          c.a00 + c.a10 * cos2b + c.b01 * sing + c.b11 * sin_sum + c.bm11 * sin_diff};
+}
+
 Alpha2d LiAlpha(const RftCoefficients& c, double beta, double gamma) {
-  const double b2 = 2 * beta;
-  return {c.c01 * std::cos(gamma) + c.c11 * std::cos(b2 + gamma) + c.cm11 * std::cos(gamma - b2) +
-              c.d10 * std::sin(b2),
-          c.a00 + c.a10 * std::cos(b2) + c.b01 * std::sin(gamma) + c.b11 * std::sin(b2 + gamma) +
-              c.bm11 * std::sin(gamma - b2)};
+  return LiAlphaTrig(c, std::cos(2 * beta), std::sin(2 * beta), std::cos(gamma),
+                     std::sin(gamma));
 }
 
 // Treers, Cao & Stuart (2021), fitted weights [code: the authors' repository].
@@ -63,14 +69,14 @@ Eigen::Vector3d RftLaw::Traction(const Eigen::Vector3d& n, const Eigen::Vector3d
     // In-plane 2D RFT. r: horizontal direction of the in-plane motion (of e when it is vertical).
     const double ur = up.dot(e);
     const Eigen::Vector3d r = ur < 0 ? Eigen::Vector3d(-e) : e;
-    const double gamma = std::atan2(-up.z(), std::abs(ur));  // > 0 moving down
+    // gamma > 0 moving down: cos g = |u_r| / |u_p|, sin g = -u_z / |u_p|.
+    const double cosg = std::abs(ur) / wp, sing = -up.z() / wp;
     // Attack angle from the normal's in-plane components (n lies in the plane): the tangent
-    // (n_z, -n_r), taken with a non-negative r component.
+    // (n_z, -n_r), taken with a non-negative r component, is (cos b, sin b).
     const double nr = n.dot(r), nz = n.z();
-    double tr = nz, tz = -nr;
-    if (tr < 0 || (tr == 0 && tz < 0)) tr = -tr, tz = -tz;
-    const double beta = std::atan2(tz, tr);
-    const Alpha2d a = LiAlpha(c_, beta, gamma);
+    double cb = nz, sb = -nr;
+    if (cb < 0 || (cb == 0 && sb < 0)) cb = -cb, sb = -sb;
+    const Alpha2d a = LiAlphaTrig(c_, cb * cb - sb * sb, 2 * sb * cb, cosg, sing);
     t += TreersInPlaneWeight(wp) * (-a.x * r + a.z * z);
   }
   if (ws > 1e-12) {
