@@ -7,4 +7,6 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 ./build/bin/terradyn_penetration --out results/penetration
 .venv/bin/python scripts/plot_penetration.py results/penetration --docs docs/figures
+./build/bin/terradyn_lift --out results/lift
+.venv/bin/python scripts/plot_lift.py results/lift --docs docs/figures
 .venv/bin/python scripts/write_results.py results docs/results.md

@@ -58,6 +58,73 @@ def penetration_section(results):
     return lines
 
 
+def lift_section(results):
+    with open(results / "lift" / "lift.csv", newline="") as f:
+        lift = list(csv.DictReader(f))
+    with open(results / "lift" / "plate_stress.csv", newline="") as f:
+        stress = list(csv.DictReader(f))
+    get = {(r["shape"], r["model"]): r for r in lift}
+    models = list(dict.fromkeys(r["model"] for r in lift))
+    lines = [
+        "",
+        "## Fig. 4A: drag-induced lift on a cylinder and a half-cylinder",
+        "",
+        "A cylinder (r = 1.5 cm, 10 cm long; sizes assumed) and a half-cylinder with its curved face",
+        "up, axis horizontal 5 cm deep (the half-cylinder's flat face at 5 cm), dragged sideways at",
+        "0.1 m/s through `glass_beads_3mm` (`terradyn_lift`). Mean forces over the drag.",
+        "",
+        "![Lift and drag](figures/lift.png)",
+        "",
+        "| model | cylinder drag (N) | cylinder lift (N) | half-cylinder drag (N) | "
+        "half-cylinder lift (N) | paper: cylinder up, half down and smaller |",
+        "|---|---|---|---|---|---|",
+    ]
+    for m in models:
+        c, h = get[("cylinder", m)], get[("half-cylinder", m)]
+        cl, hl = float(c["lift_N"]), float(h["lift_N"])
+        ok = cl > 0 and hl < 0 and abs(hl) < abs(cl)
+        why = "match" if ok else (
+            "miss: half-cylinder lift up" if hl >= 0 else
+            "miss: cylinder lift down" if cl <= 0 else "miss: half-cylinder lift larger in magnitude")
+        lines.append(f"| `{m}` | {float(c['drag_N']):.2f} | {cl:+.2f} (L/D {cl / float(c['drag_N']):+.2f}) | "
+                     f"{float(h['drag_N']):.2f} | {hl:+.2f} (L/D {hl / float(h['drag_N']):+.2f}) | {why} |")
+    lines += [
+        "",
+        "Which model reproduces which sign is a result, not a tuning: Li 2013's plate coefficients,",
+        "applied face by face to a closed body, push the half-cylinder up (the physics reference",
+        "predicts L/D ≈ +0.44 for it); the 3D-RFT of Agarwal 2023, fitted to continuum simulations",
+        "of bulky shapes, gives both signs right. The yield model gets both signs but not the",
+        "magnitudes' order.",
+        "",
+        "## Fig. 4B: stress on a plate against its tangent angle",
+        "",
+        "A 2 cm × 10 cm plate, 1 mm thick, centre 5 cm deep, dragged along +x; a is the angle of its",
+        "leading face's tangent (0: normal up, 90: facing the motion, 180: normal down). Stress per",
+        "depth from the net force on the plate (its thin edges included).",
+        "",
+        "![Plate stress vs angle](figures/plate_stress.png)",
+        "",
+        "| model | σ(45°) | σ(90°) | σ(135°) | σ(135°)/σ(45°) | peak of σ at | asymmetric about 90° (paper) |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for m in models:
+        pts = {int(float(r["angle_deg"])): float(r["normal_stress_per_depth_N_per_m3"]) / 1e6
+               for r in stress if r["model"] == m}
+        peak = max(pts, key=pts.get)
+        ratio = pts[135] / pts[45] if pts[45] else float("inf")
+        asym = abs(ratio - 1) > 0.05
+        lines.append(f"| `{m}` | {pts[45]:.4f} | {pts[90]:.4f} | {pts[135]:.4f} | {ratio:.2f} | "
+                     f"{peak}° | {'match' if asym else 'miss: symmetric'} |")
+    lines += [
+        "",
+        "Units N/cm³. The paper's Fig. 4B states the asymmetry (normal stress rising fast at small",
+        "angle and falling before 90° on the side it measures from) without numbers we could read; the",
+        "ratio σ(135°)/σ(45°) is our measure of it. `rft` shows a negative (tensile) normal stress at",
+        "small a: Li's coefficients give lift on a nearly horizontal plate moving in its plane.",
+    ]
+    return lines
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
@@ -70,6 +137,8 @@ def main():
         "",
     ]
     text += penetration_section(results)
+    if (results / "lift" / "lift.csv").exists():
+        text += lift_section(results)
     out.write_text("\n".join(text) + "\n")
     print(f"Wrote {out}")
 
