@@ -38,6 +38,10 @@ inline double EffectiveDepth(double center_depth, double half_span) {
   return s * s / (4 * half_span);
 }
 
+// The same for a triangle whose vertices lie at depths d0, d1, d2 (depth linear over it): the
+// exact mean of max(0, depth) over the triangle.
+double TriangleEffectiveDepth(double d0, double d1, double d2);
+
 // Net wrench on a geom below a horizontal free surface at height surface_height. Allocates
 // nothing. The caller skips geoms wholly above the surface (bounding radius) before calling.
 Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& motion,

@@ -22,7 +22,14 @@ struct SurfaceElement {
   Eigen::Vector3d half_u;  // geom frame, half of the first edge, m
   Eigen::Vector3d half_v;  // geom frame, half of the second edge, m
   double area;             // m^2
+  // A triangle (mesh) element: its vertices are center - half_u - 2/3 half_v,
+  // center + half_u - 2/3 half_v and center + 4/3 half_v. Otherwise a parallelogram (or a patch
+  // of a curved surface) spanned by center +- half_u +- half_v.
+  bool triangle = false;
 };
+
+// Discretize refuses to make more elements than this for one shape.
+inline constexpr long long kMaxDiscretizeElements = 50000000;
 
 enum class Shape { kBox, kSphere, kCapsule, kCylinder, kEllipsoid, kMesh };
 
@@ -43,7 +50,8 @@ struct ShapeSpec {
   const TriangleMesh* mesh = nullptr;
 };
 
-// Number of elements Discretize would produce (cheap; lets callers refuse absurd requests).
+// Number of elements Discretize would produce, exactly (cheap: no element is built; saturates at a
+// huge value for absurd sizes), so that callers can refuse before allocating.
 long long CountElements(const ShapeSpec& spec, double element_size);
 
 // Cuts the shape into elements no longer than element_size along either edge (curved patches:

@@ -3,6 +3,10 @@
 #include <cmath>
 
 namespace terradyn {
+namespace {
+// Sliding directions closer than this (rad) to the normal fade the friction smoothly [assumed].
+constexpr double kSlideAngle = 0.01;
+}  // namespace
 
 YieldLaw::YieldLaw(const YieldCoefficients& coefficients, double regularization_speed)
     : c_(coefficients), v_reg_(regularization_speed) {}
@@ -23,9 +27,11 @@ Eigen::Vector3d YieldLaw::Traction(const Eigen::Vector3d& n, const Eigen::Vector
   const double sigma = (2 * c_.alpha_d * (1 - uz2) + alpha_v * uz2) * depth * un * g;
   Eigen::Vector3d t = -sigma * n;
   if (c_.friction > 0) {
-    const Eigen::Vector3d vt = v - (un * speed) * n;
-    const double st2 = vt.squaredNorm();
-    if (st2 > 0) t -= (c_.friction * sigma / std::sqrt(st2 + v_reg_ * v_reg_)) * vt;
+    // Sliding direction of the unit velocity, smoothed over kSlideAngle so that it stays
+    // continuous when the motion turns normal to the face; scale-free, hence rate-independent.
+    const Eigen::Vector3d ut = u - un * n;
+    const double st2 = ut.squaredNorm();
+    if (st2 > 0) t -= (c_.friction * sigma / std::sqrt(st2 + kSlideAngle * kSlideAngle)) * ut;
   }
   return t;
 }

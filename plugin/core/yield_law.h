@@ -4,12 +4,13 @@
 //
 //   k(u)    = 2 alpha_d (1 - u_z^2) + alpha_v u_z^2,  alpha_v = alpha_p moving down, alpha_up up
 //   sigma   = k(u) d (n . u) g(|v|)                   normal yield stress on the element
-//   t       = -sigma n - mu sigma s(v_t) v_t / |v_t|   traction (N/m^2)
+//   t       = -sigma n - mu sigma u_t / sqrt(|u_t|^2 + eps^2)   traction (N/m^2)
 //
 // n . u is the share of the element's area facing the motion (projected area), g(s) =
 // tanh(s / v_reg) smooths the onset of motion (the direction of motion is undefined at rest), and
-// the Coulomb-like tangential part opposes the element's sliding velocity v_t = v - (n.v) n with
-// friction mu, smoothed by s(v_t) = |v_t| / sqrt(|v_t|^2 + v_reg^2).
+// the Coulomb-like tangential part opposes the element's sliding direction u_t = u - (n.u) n with
+// friction mu, smoothed over eps = 0.01 rad of sliding angle (so the force stays continuous when
+// the motion turns normal to the face, and stays independent of speed).
 //
 // Exact by construction: a horizontal plate pushed down (n = -z, u = -z) feels sigma = alpha_p d,
 // so F = alpha_p A z; a vertical plate dragged horizontally (n = u horizontal) feels sigma =
@@ -26,7 +27,7 @@ namespace terradyn {
 
 class YieldLaw : public ForceLaw {
  public:
-  // regularization_speed > 0 (m/s).
+  // regularization_speed > 0 (m/s); the plugin validates it (a value <= 0 would break t.v <= 0).
   YieldLaw(const YieldCoefficients& coefficients, double regularization_speed);
 
   Eigen::Vector3d Traction(const Eigen::Vector3d& normal, const Eigen::Vector3d& velocity,

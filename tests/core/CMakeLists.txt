@@ -1,5 +1,9 @@
 # Unit tests of the physics core (no MuJoCo).
 add_executable(core_test
+  geom_force_test.cc
+  medium_test.cc
+  surface_elements_test.cc
   yield_law_test.cc)
 target_link_libraries(core_test PRIVATE terradyn_core GTest::gtest_main)
 gtest_discover_tests(core_test TEST_PREFIX core.)
+
