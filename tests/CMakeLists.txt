@@ -12,3 +12,6 @@ add_test(NAME python.plugin
          COMMAND ${TERRADYN_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
 set_tests_properties(python.plugin PROPERTIES
   ENVIRONMENT "TERRADYN_PLUGIN=$<TARGET_FILE:terradyn>;TERRADYN_ROOT=${PROJECT_SOURCE_DIR}")
+
+# Style: every tracked C++ file is clang-formatted (Google style, 100 columns).
+add_test(NAME style.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)

@@ -1,5 +1,7 @@
 #include "apps/common/app.h"
 
+#include <mujoco/mjplugin.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -7,8 +9,6 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
-
-#include <mujoco/mjplugin.h>
 
 namespace terradyn::app {
 namespace {

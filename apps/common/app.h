@@ -4,11 +4,11 @@
 #ifndef TERRADYN_APPS_COMMON_APP_H_
 #define TERRADYN_APPS_COMMON_APP_H_
 
+#include <mujoco/mujoco.h>
+
 #include <map>
 #include <string>
 #include <vector>
-
-#include <mujoco/mujoco.h>
 
 namespace terradyn::app {
 
@@ -26,9 +26,9 @@ class Options {
   Options(std::string app, std::map<std::string, Spec> spec, int argc, char** argv);
 
   std::string Text(const std::string& key) const;
-  double Number(const std::string& key) const;                 // finite number
-  double Positive(const std::string& key) const;               // > 0
-  std::vector<double> Numbers(const std::string& key) const;   // comma-separated
+  double Number(const std::string& key) const;                // finite number
+  double Positive(const std::string& key) const;              // > 0
+  std::vector<double> Numbers(const std::string& key) const;  // comma-separated
   const std::string& app() const { return app_; }
 
  private:

@@ -27,8 +27,7 @@ std::string GranularScene(const SceneParts& parts) {
   return x.str();
 }
 
-std::string HalfCylinderMesh(const std::string& name, double radius, double length,
-                             int segments) {
+std::string HalfCylinderMesh(const std::string& name, double radius, double length, int segments) {
   constexpr double kPi = 3.14159265358979323846;
   std::ostringstream v, f;
   v.precision(10);

@@ -13,7 +13,7 @@ namespace terradyn::app {
 using Config = std::vector<std::pair<std::string, std::string>>;
 
 struct SceneParts {
-  Config config;          // plugin config keys; "surface" defaults to the bed plane
+  Config config;  // plugin config keys; "surface" defaults to the bed plane
   std::string option = "<option timestep=\"0.001\" integrator=\"implicitfast\"/>";
   std::string assets;     // inside <asset>
   std::string worldbody;  // inside <worldbody>, after the bed plane

@@ -7,13 +7,13 @@
 // surface at z = 0, the plugin evaluates it through MuJoCo (mj_forward), and the force (N) and
 // torque about the geom centre (N m) are printed in the world frame.
 
+#include <mujoco/mujoco.h>
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <mujoco/mujoco.h>
 
 #include "apps/common/app.h"
 #include "apps/common/scene.h"

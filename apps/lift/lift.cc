@@ -9,14 +9,14 @@
 //    stress per depth on it are reported against a (Fig. 4B).
 // Writes lift.csv and plate_stress.csv; scripts/plot_lift.py draws them.
 
+#include <mujoco/mujoco.h>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <mujoco/mujoco.h>
 
 #include "apps/common/app.h"
 #include "apps/common/scene.h"
@@ -46,8 +46,7 @@ app::Config BaseConfig(const app::Options& opt, const std::string& model) {
 
 // Drags the body "intruder" (slide joint x, velocity servo) and averages the granular force after
 // the first fifth of the run.
-Drag DragIntruder(const std::string& xml, const std::string& label, double speed,
-                  double distance) {
+Drag DragIntruder(const std::string& xml, const std::string& label, double speed, double distance) {
   mjModel* m = app::LoadModelFromText(xml, label);
   mjData* d = mj_makeData(m);
   const Granular* bed = Granular::FromData(m, d, app::FindPluginInstance(m, kGranularPluginName));
@@ -107,8 +106,9 @@ int Main(int argc, char** argv) {
   lift_csv << "shape,model,drag_N,lift_N,lift_over_drag\n";
   std::printf("terradyn_lift: medium %s, r = %.3g m, length %.3g m, axis %.3g m deep, %.3g m/s\n",
               opt.Text("medium").c_str(), r, len, depth, speed);
-  std::printf("\nFig. 4A: drag-induced lift (paper: cylinder lift up; half-cylinder lift down, "
-              "smaller)\n");
+  std::printf(
+      "\nFig. 4A: drag-induced lift (paper: cylinder lift up; half-cylinder lift down, "
+      "smaller)\n");
   std::printf("  %-14s %-7s %-10s %-10s %s\n", "shape", "model", "drag (N)", "lift (N)", "L/D");
   for (const std::string& model : models) {
     for (int shape = 0; shape < 2; ++shape) {
@@ -117,22 +117,20 @@ int Main(int argc, char** argv) {
       parts.actuators = kServo;
       const char* name = shape == 0 ? "cylinder" : "half-cylinder";
       if (shape == 0) {
-        parts.worldbody = Slider("0 0 " + Str(-depth),
-                                 "<geom type=\"cylinder\" size=\"" + Str(r) + " " + Str(len / 2) +
-                                     "\" euler=\"90 0 0\" mass=\"1\"/>");
+        parts.worldbody =
+            Slider("0 0 " + Str(-depth), "<geom type=\"cylinder\" size=\"" + Str(r) + " " +
+                                             Str(len / 2) + "\" euler=\"90 0 0\" mass=\"1\"/>");
       } else {
         parts.assets = app::HalfCylinderMesh("half", r, len, 48);
-        parts.worldbody =
-            Slider("0 0 " + Str(-depth + app::HalfCylinderCentroidHeight(r)),
-                   "<geom type=\"mesh\" mesh=\"half\" mass=\"1\"/>");
+        parts.worldbody = Slider("0 0 " + Str(-depth + app::HalfCylinderCentroidHeight(r)),
+                                 "<geom type=\"mesh\" mesh=\"half\" mass=\"1\"/>");
       }
-      const Drag f =
-          DragIntruder(app::GranularScene(parts), std::string(name) + " with model " + model,
-                       speed, distance);
+      const Drag f = DragIntruder(app::GranularScene(parts),
+                                  std::string(name) + " with model " + model, speed, distance);
       std::printf("  %-14s %-7s %-10.4f %-+10.4f %+.3f\n", name, model.c_str(), f.drag, f.lift,
                   f.lift / f.drag);
-      lift_csv << name << ',' << model << ',' << f.drag << ',' << f.lift << ','
-               << f.lift / f.drag << '\n';
+      lift_csv << name << ',' << model << ',' << f.drag << ',' << f.lift << ',' << f.lift / f.drag
+               << '\n';
       std::fflush(stdout);
     }
   }
@@ -140,7 +138,8 @@ int Main(int argc, char** argv) {
   // Fig. 4B: a 2 cm x 10 cm plate, 1 mm thick, centre at the cylinder axis depth.
   std::ofstream stress_csv(out + "/plate_stress.csv");
   stress_csv.precision(10);
-  stress_csv << "model,angle_deg,normal_stress_per_depth_N_per_m3,shear_stress_per_depth_N_per_m3\n";
+  stress_csv
+      << "model,angle_deg,normal_stress_per_depth_N_per_m3,shear_stress_per_depth_N_per_m3\n";
   const double chord = 0.02, width = 0.1, thickness = 0.001;
   std::printf("\nFig. 4B: stress per depth on a plate at tangent angle a, dragged along +x\n");
   std::printf("  %-7s %-28s %-28s\n", "model", "sigma(a=45, 90, 135) N/cm^3",
@@ -155,9 +154,9 @@ int Main(int argc, char** argv) {
       parts.actuators = kServo;
       // Local z (the plate's thin axis) turned to the leading normal (sin a, 0, cos a).
       parts.worldbody =
-          Slider("0 0 " + Str(-depth),
-                 "<geom type=\"box\" size=\"" + Str(chord / 2) + " " + Str(width / 2) + " " +
-                     Str(thickness / 2) + "\" euler=\"0 " + Str(a_deg) + " 0\" mass=\"1\"/>");
+          Slider("0 0 " + Str(-depth), "<geom type=\"box\" size=\"" + Str(chord / 2) + " " +
+                                           Str(width / 2) + " " + Str(thickness / 2) +
+                                           "\" euler=\"0 " + Str(a_deg) + " 0\" mass=\"1\"/>");
       const Drag f = DragIntruder(app::GranularScene(parts),
                                   "plate at " + std::to_string(a_deg) + " deg with model " + model,
                                   speed, 0.02);

@@ -4,6 +4,8 @@
 // F_p = alpha_p A z. Writes force_vs_depth.csv and alpha_vs_phi.csv; scripts/plot_penetration.py
 // turns them into the figure.
 
+#include <mujoco/mujoco.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,8 +13,6 @@
 #include <set>
 #include <string>
 #include <vector>
-
-#include <mujoco/mujoco.h>
 
 #include "apps/common/app.h"
 #include "plugin/core/medium.h"
@@ -40,12 +40,13 @@ Run Penetrate(const std::string& scene, double phi, double speed, double max_dep
   run.phi = phi;
   char label[64];
   std::snprintf(label, sizeof(label), "the penetration scene at phi = %g", phi);
-  mjModel* m = app::LoadModelFromText(app::SetPluginConfig(scene, "phi", std::to_string(phi)),
-                                      label);
+  mjModel* m =
+      app::LoadModelFromText(app::SetPluginConfig(scene, "phi", std::to_string(phi)), label);
   mjData* d = mj_makeData(m);
   const int instance = app::FindPluginInstance(m, kGranularPluginName);
   const int plate = mj_name2id(m, mjOBJ_GEOM, "plate");
-  if (plate < 0 || m->geom_type[plate] != mjGEOM_BOX) app::Die("the scene needs a box geom 'plate'");
+  if (plate < 0 || m->geom_type[plate] != mjGEOM_BOX)
+    app::Die("the scene needs a box geom 'plate'");
   if (m->nu < 1) app::Die("the scene needs the plate's velocity servo as actuator 0");
   const Granular* bed = Granular::FromData(m, d, instance);
   const double half_thickness = m->geom_size[3 * plate + 2];
@@ -118,7 +119,8 @@ int Main(int argc, char** argv) {
   curve_csv << "phi,depth_m,force_N\n";
   for (const Run& r : runs) {
     if (std::find(curves.begin(), curves.end(), r.phi) == curves.end()) continue;
-    for (const Sample& s : r.samples) curve_csv << r.phi << ',' << s.depth << ',' << s.force << '\n';
+    for (const Sample& s : r.samples)
+      curve_csv << r.phi << ',' << s.depth << ',' << s.force << '\n';
   }
   std::ofstream alpha_csv(out + "/alpha_vs_phi.csv");
   alpha_csv.precision(10);
@@ -126,8 +128,8 @@ int Main(int argc, char** argv) {
 
   const MediumPreset* preset = FindMediumPreset("poppy_seeds");
   std::printf("\nForce law measured in simulation, next to the seed paper's F_p = alpha_p A z:\n");
-  std::printf("  %-6s %-22s %-24s %-10s %s\n", "phi", "alpha_p fit (N/cm^3)",
-              "poppy_seeds preset", "fit - law", "linearity R^2");
+  std::printf("  %-6s %-22s %-24s %-10s %s\n", "phi", "alpha_p fit (N/cm^3)", "poppy_seeds preset",
+              "fit - law", "linearity R^2");
   bool linear = true, monotonic = true;
   for (size_t i = 0; i < runs.size(); ++i) {
     const Run& r = runs[i];
@@ -142,8 +144,9 @@ int Main(int argc, char** argv) {
   std::printf("  F_p grows linearly with depth:         %s (every R^2 > 0.999)\n",
               linear ? "match" : "MISS");
   std::printf("  alpha_p rises monotonically with phi:  %s\n", monotonic ? "match" : "MISS");
-  std::printf("  (The paper gives the law's form and trend, not alpha_p values; the preset's values\n"
-              "   are Li et al. 2013's loose/close poppy-seed rows at assumed phi 0.58/0.62.)\n");
+  std::printf(
+      "  (The paper gives the law's form and trend, not alpha_p values; the preset's values\n"
+      "   are Li et al. 2013's loose/close poppy-seed rows at assumed phi 0.58/0.62.)\n");
   std::printf("\nWrote %s/force_vs_depth.csv and %s/alpha_vs_phi.csv\n", out.c_str(), out.c_str());
   return linear && monotonic ? 0 : 1;
 }

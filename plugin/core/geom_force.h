@@ -4,10 +4,9 @@
 #ifndef TERRADYN_PLUGIN_CORE_GEOM_FORCE_H_
 #define TERRADYN_PLUGIN_CORE_GEOM_FORCE_H_
 
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
 #include "plugin/core/force_law.h"
 #include "plugin/core/surface_elements.h"
@@ -16,8 +15,8 @@ namespace terradyn {
 
 // Pose and velocity of a geom in the world frame (z up).
 struct GeomMotion {
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // geom frame -> world
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();      // geom centre, m
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();      // geom frame -> world
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();          // geom centre, m
   Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();   // of the geom centre, m/s
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // rad/s
 };

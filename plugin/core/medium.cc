@@ -21,10 +21,10 @@ YieldCoefficients FromZeta(double zeta_n_per_cm3, double friction) {
 //   closely packed: 0.094+.092+.151+.092+.035 = 0.464; (.086+.039-.018)/2 = 0.0535;
 //     -(.094+.092-.151-.092-.035) = 0.092.
 // Friction 0.3 between poppy seeds and an intruder is assumed (no measured value found).
-constexpr YieldCoefficients kPoppyLoose = {0.254 * kNPerCm3, 0.0415 * kNPerCm3,
-                                           0.058 * kNPerCm3, 0.3};
-constexpr YieldCoefficients kPoppyClose = {0.464 * kNPerCm3, 0.0535 * kNPerCm3,
-                                           0.092 * kNPerCm3, 0.3};
+constexpr YieldCoefficients kPoppyLoose = {0.254 * kNPerCm3, 0.0415 * kNPerCm3, 0.058 * kNPerCm3,
+                                           0.3};
+constexpr YieldCoefficients kPoppyClose = {0.464 * kNPerCm3, 0.0535 * kNPerCm3, 0.092 * kNPerCm3,
+                                           0.3};
 // The phi of Li 2013's "loosely" and "closely" packed states is not published: 0.58 and 0.62 are
 // assumed (physics reference, section 3). Linear interpolation between them, and extrapolation to
 // the densest natural packing 0.64, is a modelling choice: the seed paper only shows that alpha_p
@@ -34,15 +34,15 @@ constexpr double kPhiClose = 0.62;
 
 // Li 2013 Table S2 rows, N/cm^3 (physics reference, section 3), in the order
 // A00, A10, B11, B01, B-11, C11, C01, C-11, D10 [code: >= 4 codes citing Li 2013].
-constexpr RftCoefficients kGenericRow = {0.206, 0.169, 0.212, 0.358, 0.055,
+constexpr RftCoefficients kGenericRow = {0.206,  0.169, 0.212, 0.358, 0.055,
                                          -0.124, 0.253, 0.007, 0.088};
-constexpr RftCoefficients kPoppyLooseRow = {0.051, 0.047, 0.053, 0.083, 0.020,
+constexpr RftCoefficients kPoppyLooseRow = {0.051,  0.047, 0.053, 0.083, 0.020,
                                             -0.026, 0.057, 0.000, 0.025};
-constexpr RftCoefficients kPoppyCloseRow = {0.094, 0.092, 0.092, 0.151, 0.035,
+constexpr RftCoefficients kPoppyCloseRow = {0.094,  0.092, 0.092, 0.151, 0.035,
                                             -0.039, 0.086, 0.018, 0.046};
 
 RftCoefficients Scaled(const RftCoefficients& c, double k) {
-  return {c.a00 * k, c.a10 * k, c.b11 * k, c.b01 * k, c.bm11 * k,
+  return {c.a00 * k, c.a10 * k, c.b11 * k,  c.b01 * k, c.bm11 * k,
           c.c11 * k, c.c01 * k, c.cm11 * k, c.d10 * k};
 }
 
@@ -70,8 +70,8 @@ std::vector<MediumPreset> MakePresets() {
   // zeta = 0.33 N/cm^3 for glass beads: Treers, Cao & Stuart, IEEE RA-L 6:1887 (2021).
   // Friction 0.27: the grain-intruder value commonly quoted for 3 mm glass DEM (unverified).
   const YieldCoefficients glass = FromZeta(0.33, 0.27);
-  p.push_back({"glass_beads_3mm", "~3 mm glass beads (zeta 0.33 N/cm^3, Treers 2021)", false, 0,
-               0, 0, 0, glass, glass, GenericRft(0.33e6), GenericRft(0.33e6), kGlassDensity});
+  p.push_back({"glass_beads_3mm", "~3 mm glass beads (zeta 0.33 N/cm^3, Treers 2021)", false, 0, 0,
+               0, 0, glass, glass, GenericRft(0.33e6), GenericRft(0.33e6), kGlassDensity});
   // zeta = 0.111 N/cm^3 for "plastic pellets": one third-party code; assumed for the 6 mm plastic
   // spheres of the sand-swimming robot (no published value found). Friction 0.3 assumed.
   const YieldCoefficients plastic = FromZeta(0.111, 0.3);
@@ -118,7 +118,7 @@ RftCoefficients RftCoefficientsAt(const MediumPreset& preset, double phi) {
   const RftCoefficients& a = preset.rft_a;
   const RftCoefficients& b = preset.rft_b;
   const auto lerp = [t](double x, double y) { return x + t * (y - x); };
-  return {lerp(a.a00, b.a00), lerp(a.a10, b.a10), lerp(a.b11, b.b11),
+  return {lerp(a.a00, b.a00), lerp(a.a10, b.a10),   lerp(a.b11, b.b11),
           lerp(a.b01, b.b01), lerp(a.bm11, b.bm11), lerp(a.c11, b.c11),
           lerp(a.c01, b.c01), lerp(a.cm11, b.cm11), lerp(a.d10, b.d10)};
 }

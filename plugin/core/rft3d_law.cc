@@ -15,12 +15,12 @@ constexpr double kGravity = 9.81;  // m/s^2
 constexpr double kC1[20] = {0.00212,  -0.02320, -0.20890, -0.43083, -0.00259, 0.48872, -0.00415,
                             0.07204,  -0.02750, -0.08772, 0.01992,  -0.45961, 0.40799, -0.10107,
                             -0.06576, 0.05664,  -0.09269, 0.01892,  0.01033,  0.15120};
-constexpr double kC2[20] = {-0.06796, -0.10941, 0.04725,  -0.06914, -0.05835, -0.65880, -0.11985,
-                            -0.25739, -0.26834, 0.02692,  -0.00736, 0.63758,  0.08997,  0.21069,
-                            0.04748,  0.20406,  0.18589,  0.04934,  0.13527,  -0.33207};
-constexpr double kC3[20] = {-0.02634, -0.03436, 0.45256,  0.00835,  0.02553, -1.31290, -0.05532,
-                            0.06790,  -0.16404, 0.02287,  0.02927,  0.95406, -0.00131, -0.11028,
-                            0.01487,  -0.02730, 0.10911,  -0.04097, 0.07881, -0.27519};
+constexpr double kC2[20] = {-0.06796, -0.10941, 0.04725, -0.06914, -0.05835, -0.65880, -0.11985,
+                            -0.25739, -0.26834, 0.02692, -0.00736, 0.63758,  0.08997,  0.21069,
+                            0.04748,  0.20406,  0.18589, 0.04934,  0.13527,  -0.33207};
+constexpr double kC3[20] = {-0.02634, -0.03436, 0.45256, 0.00835,  0.02553, -1.31290, -0.05532,
+                            0.06790,  -0.16404, 0.02287, 0.02927,  0.95406, -0.00131, -0.11028,
+                            0.01487,  -0.02730, 0.10911, -0.04097, 0.07881, -0.27519};
 
 bool Horizontal(const Eigen::Vector3d& a, Eigen::Vector3d* out) {
   const double h = std::hypot(a.x(), a.y());
@@ -69,8 +69,8 @@ Eigen::Vector3d Rft3dGenericAlpha(const Eigen::Vector3d& n, const Eigen::Vector3
   const double nt = n.dot(theta);
   const double psi = (std::abs(nr) > 1e-12 || std::abs(nt) > 1e-12) ? std::atan2(nt, nr) : 0.0;
 
-  const double sb = std::sin(beta), cb = std::cos(beta), sg = std::sin(gamma),
-               cg = std::cos(gamma), sp = std::sin(psi), cp = std::cos(psi);
+  const double sb = std::sin(beta), cb = std::cos(beta), sg = std::sin(gamma), cg = std::cos(gamma),
+               sp = std::sin(psi), cp = std::cos(psi);
   const double x1 = sg, x2 = cb, x3 = cp * cg * sb + sg * cb;
   const double T[20] = {1,
                         x1,
@@ -117,8 +117,7 @@ Eigen::Vector3d Rft3dLaw::Traction(const Eigen::Vector3d& n, const Eigen::Vector
   const Eigen::Vector3d alpha = Rft3dGenericAlpha(n, u);
   const Eigen::Vector3d t_unit = ResistivePart(alpha, n, u, mu_s_);
   const double ratio = speed / v_reg_;
-  Eigen::Vector3d t =
-      (xi_n_ * depth * (ratio < 20 ? std::tanh(ratio) : 1.0)) * t_unit;
+  Eigen::Vector3d t = (xi_n_ * depth * (ratio < 20 ? std::tanh(ratio) : 1.0)) * t_unit;
   if (dynamic_.lambda > 0) {
     const double vn = un * speed;
     t -= dynamic_.lambda * dynamic_.density * vn * vn * n;

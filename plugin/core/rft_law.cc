@@ -26,8 +26,7 @@ Alpha2d LiAlphaTrig(const RftCoefficients& c, double cos2b, double sin2b, double
 }
 
 Alpha2d LiAlpha(const RftCoefficients& c, double beta, double gamma) {
-  return LiAlphaTrig(c, std::cos(2 * beta), std::sin(2 * beta), std::cos(gamma),
-                     std::sin(gamma));
+  return LiAlphaTrig(c, std::cos(2 * beta), std::sin(2 * beta), std::cos(gamma), std::sin(gamma));
 }
 
 // Treers, Cao & Stuart (2021), fitted weights [code: the authors' repository].

@@ -34,8 +34,7 @@ struct Alpha2d {
 };
 Alpha2d LiAlpha(const RftCoefficients& c, double beta, double gamma);
 // The same from cos 2b, sin 2b, cos g, sin g (no trigonometric calls: the hot path).
-Alpha2d LiAlphaTrig(const RftCoefficients& c, double cos2b, double sin2b, double cosg,
-                    double sing);
+Alpha2d LiAlphaTrig(const RftCoefficients& c, double cos2b, double sin2b, double cosg, double sing);
 
 // Treers 2021 weights (v in [0, 1]).
 double TreersInPlaneWeight(double v);

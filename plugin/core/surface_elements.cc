@@ -80,8 +80,8 @@ long long AddEllipsoidPatches(const Vector3d& offset, const Vector3d& radii, dou
   for (long long it = 0; it < nt; ++it) {
     const double t1 = theta0 + static_cast<double>(it) * dt, t2 = t1 + dt, tm = 0.5 * (t1 + t2);
     // Widest circle of the ring sets the number of azimuthal divisions.
-    const double widest = (t1 <= kPi / 2 && t2 >= kPi / 2) ? 1.0
-                                                           : std::max(std::sin(t1), std::sin(t2));
+    const double widest =
+        (t1 <= kPi / 2 && t2 >= kPi / 2) ? 1.0 : std::max(std::sin(t1), std::sin(t2));
     const long long np = CircleDivisions(2 * kPi * rmax * widest, h);
     count = std::min(kHuge, count + np);
     if (!out) continue;
@@ -90,8 +90,7 @@ long long AddEllipsoidPatches(const Vector3d& offset, const Vector3d& radii, dou
     for (long long ip = 0; ip < np; ++ip) {
       const double pm = (static_cast<double>(ip) + 0.5) * dp;
       const Vector3d q(std::sin(tm) * std::cos(pm), std::sin(tm) * std::sin(pm), std::cos(tm));
-      const Vector3d dq_dt(std::cos(tm) * std::cos(pm), std::cos(tm) * std::sin(pm),
-                           -std::sin(tm));
+      const Vector3d dq_dt(std::cos(tm) * std::cos(pm), std::cos(tm) * std::sin(pm), -std::sin(tm));
       const Vector3d dq_dp(-std::sin(tm) * std::sin(pm), std::sin(tm) * std::cos(pm), 0);
       const Vector3d m_inv_q = q.cwiseQuotient(radii);
       SurfaceElement e;
@@ -110,7 +109,8 @@ long long AddCylinderSide(double r, double half_length, double h,
                           std::vector<SurfaceElement>* out) {
   const long long np = CircleDivisions(2 * kPi * r, h), nz = Divisions(2 * half_length, h);
   if (!out) return std::min(kHuge, np * std::min(nz, kHuge / np));
-  const double dp = 2 * kPi / static_cast<double>(np), dz = 2 * half_length / static_cast<double>(nz);
+  const double dp = 2 * kPi / static_cast<double>(np),
+               dz = 2 * half_length / static_cast<double>(nz);
   for (long long ip = 0; ip < np; ++ip) {
     const double pm = (static_cast<double>(ip) + 0.5) * dp;
     const Vector3d radial(std::cos(pm), std::sin(pm), 0);
@@ -142,8 +142,8 @@ long long AddDisk(double r, double z, double nz_sign, double h, std::vector<Surf
     if (!out) continue;
     const double dp = 2 * kPi / static_cast<double>(np);
     const double half = 0.5 * dp;
-    const double rc = (2.0 / 3.0) * (r2 * r2 * r2 - r1 * r1 * r1) / (r2 * r2 - r1 * r1) *
-                      std::sin(half) / half;
+    const double rc =
+        (2.0 / 3.0) * (r2 * r2 * r2 - r1 * r1 * r1) / (r2 * r2 - r1 * r1) * std::sin(half) / half;
     for (long long ip = 0; ip < np; ++ip) {
       const double pm = (static_cast<double>(ip) + 0.5) * dp;
       const Vector3d radial(std::cos(pm), std::sin(pm), 0);
@@ -233,10 +233,10 @@ long long AddShape(const ShapeSpec& spec, double h, std::vector<SurfaceElement>*
                  AddDisk(s[0], -s[1], -1, h, out));
     case Shape::kCapsule:
       return sum(sum(AddCylinderSide(s[0], s[1], h, out),
-                     AddEllipsoidPatches(Vector3d(0, 0, s[1]), Vector3d::Constant(s[0]), 0,
-                                         kPi / 2, h, out)),
-                 AddEllipsoidPatches(Vector3d(0, 0, -s[1]), Vector3d::Constant(s[0]), kPi / 2,
-                                     kPi, h, out));
+                     AddEllipsoidPatches(Vector3d(0, 0, s[1]), Vector3d::Constant(s[0]), 0, kPi / 2,
+                                         h, out)),
+                 AddEllipsoidPatches(Vector3d(0, 0, -s[1]), Vector3d::Constant(s[0]), kPi / 2, kPi,
+                                     h, out));
     case Shape::kMesh:
       if (!spec.mesh) {
         if (error) *error = "mesh shape without mesh data";
@@ -251,12 +251,18 @@ long long AddShape(const ShapeSpec& spec, double h, std::vector<SurfaceElement>*
 
 const char* ShapeName(Shape shape) {
   switch (shape) {
-    case Shape::kBox: return "box";
-    case Shape::kSphere: return "sphere";
-    case Shape::kCapsule: return "capsule";
-    case Shape::kCylinder: return "cylinder";
-    case Shape::kEllipsoid: return "ellipsoid";
-    case Shape::kMesh: return "mesh";
+    case Shape::kBox:
+      return "box";
+    case Shape::kSphere:
+      return "sphere";
+    case Shape::kCapsule:
+      return "capsule";
+    case Shape::kCylinder:
+      return "cylinder";
+    case Shape::kEllipsoid:
+      return "ellipsoid";
+    case Shape::kMesh:
+      return "mesh";
   }
   return "unknown";
 }
@@ -275,9 +281,9 @@ bool Discretize(const ShapeSpec& spec, double element_size, std::vector<SurfaceE
   }
   const Eigen::Vector3d& s = spec.size;
   const int nsize = spec.shape == Shape::kBox || spec.shape == Shape::kEllipsoid ? 3
-                    : spec.shape == Shape::kSphere                             ? 1
-                    : spec.shape == Shape::kMesh                               ? 0
-                                                                               : 2;
+                    : spec.shape == Shape::kSphere                               ? 1
+                    : spec.shape == Shape::kMesh                                 ? 0
+                                                                                 : 2;
   for (int i = 0; i < nsize; ++i) {
     if (!(s[i] > 0) || !std::isfinite(s[i])) {
       std::ostringstream msg;

@@ -8,11 +8,10 @@
 #ifndef TERRADYN_PLUGIN_CORE_SURFACE_ELEMENTS_H_
 #define TERRADYN_PLUGIN_CORE_SURFACE_ELEMENTS_H_
 
-#include <string>
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <string>
+#include <vector>
 
 namespace terradyn {
 

@@ -4,10 +4,10 @@
 #ifndef TERRADYN_PLUGIN_GRANULAR_CONFIG_H_
 #define TERRADYN_PLUGIN_GRANULAR_CONFIG_H_
 
+#include <mujoco/mujoco.h>
+
 #include <string>
 #include <vector>
-
-#include <mujoco/mujoco.h>
 
 namespace terradyn {
 

@@ -22,8 +22,7 @@ const std::vector<Model>& Models() {
   static const std::vector<Model> models = {
       {"yield", {"alpha_p", "alpha_d", "alpha_up", "friction"}},
       {"rft", {"zeta", "dynamic_lambda", "density"}},
-      {"rft3d",
-       {"friction", "critical_density", "internal_friction", "dynamic_lambda", "density"}},
+      {"rft3d", {"friction", "critical_density", "internal_friction", "dynamic_lambda", "density"}},
   };
   return models;
 }
@@ -61,18 +60,17 @@ bool ReadMedium(ConfigReader* r, const MediumPreset** preset, double* phi) {
     for (const MediumPreset& p : MediumPresets()) {
       if (p.phi_dependent) dependent += (dependent.empty() ? "" : ", ") + std::string(p.name);
     }
-    return r->Fail("phi", r->Text("phi"),
-                   "no phi for medium '" + medium + "' (one packing state); media with phi: " +
-                       dependent,
-                   "not used");
+    return r->Fail(
+        "phi", r->Text("phi"),
+        "no phi for medium '" + medium + "' (one packing state); media with phi: " + dependent,
+        "not used");
   }
   return true;
 }
 
 // The dynamic term's keys (rft, rft3d): density only means something when lambda > 0.
 bool ReadDynamic(ConfigReader* r, const MediumPreset& preset, DynamicTerm* dynamic) {
-  if (!r->Number("dynamic_lambda", 0, 0, kInf, false, "a number >= 0 (0: off)",
-                 &dynamic->lambda) ||
+  if (!r->Number("dynamic_lambda", 0, 0, kInf, false, "a number >= 0 (0: off)", &dynamic->lambda) ||
       !r->Number("density", preset.bulk_density, 0, kInf, true, "a bulk density > 0 in kg/m^3",
                  &dynamic->density)) {
     return false;
@@ -88,8 +86,8 @@ bool ReadDynamic(ConfigReader* r, const MediumPreset& preset, DynamicTerm* dynam
 
 const std::vector<const char*>& CommonKeys() {
   static const std::vector<const char*> keys = {
-      "model", "medium", "phi", "surface", "geoms", "bodies", "element_size",
-      "regularization_speed"};
+      "model", "medium", "phi",          "surface",
+      "geoms", "bodies", "element_size", "regularization_speed"};
   return keys;
 }
 

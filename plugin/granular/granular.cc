@@ -1,14 +1,14 @@
 #include "plugin/granular/granular.h"
 
+#include <mujoco/mjplugin.h>
+
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
 #include <sstream>
 #include <utility>
-
-#include <Eigen/Core>
-#include <mujoco/mjplugin.h>
 
 #include "plugin/granular/config.h"
 #include "plugin/granular/force_model.h"
@@ -35,8 +35,8 @@ std::string Name(const mjModel* m, mjtObj type, int id) {
 }
 
 std::string GeomLabel(const mjModel* m, int g) {
-  return "geom '" + Name(m, mjOBJ_GEOM, g) + "' (body '" +
-         Name(m, mjOBJ_BODY, m->geom_bodyid[g]) + "')";
+  return "geom '" + Name(m, mjOBJ_GEOM, g) + "' (body '" + Name(m, mjOBJ_BODY, m->geom_bodyid[g]) +
+         "')";
 }
 
 std::string Format(double v) {
@@ -47,22 +47,39 @@ std::string Format(double v) {
 
 bool ToShape(int type, Shape* shape) {
   switch (type) {
-    case mjGEOM_BOX: *shape = Shape::kBox; return true;
-    case mjGEOM_SPHERE: *shape = Shape::kSphere; return true;
-    case mjGEOM_CAPSULE: *shape = Shape::kCapsule; return true;
-    case mjGEOM_CYLINDER: *shape = Shape::kCylinder; return true;
-    case mjGEOM_ELLIPSOID: *shape = Shape::kEllipsoid; return true;
-    case mjGEOM_MESH: *shape = Shape::kMesh; return true;
-    default: return false;
+    case mjGEOM_BOX:
+      *shape = Shape::kBox;
+      return true;
+    case mjGEOM_SPHERE:
+      *shape = Shape::kSphere;
+      return true;
+    case mjGEOM_CAPSULE:
+      *shape = Shape::kCapsule;
+      return true;
+    case mjGEOM_CYLINDER:
+      *shape = Shape::kCylinder;
+      return true;
+    case mjGEOM_ELLIPSOID:
+      *shape = Shape::kEllipsoid;
+      return true;
+    case mjGEOM_MESH:
+      *shape = Shape::kMesh;
+      return true;
+    default:
+      return false;
   }
 }
 
 const char* GeomTypeName(int type) {
   switch (type) {
-    case mjGEOM_PLANE: return "plane";
-    case mjGEOM_HFIELD: return "hfield";
-    case mjGEOM_SDF: return "sdf";
-    default: break;
+    case mjGEOM_PLANE:
+      return "plane";
+    case mjGEOM_HFIELD:
+      return "hfield";
+    case mjGEOM_SDF:
+      return "sdf";
+    default:
+      break;
   }
   Shape s;
   return ToShape(type, &s) ? ShapeName(s) : "unsupported";
@@ -143,9 +160,8 @@ bool ReadTags(const mjModel* m, int instance, ConfigReader* r, std::set<int>* ge
     geoms->insert(g);
   }
   if (geoms->empty()) {
-    return r->FailMessage(
-        "no geom is tagged; accepted: a body with <plugin instance=\"" + r->instance_name() +
-        "\"/>, or names in the 'geoms' or 'bodies' keys");
+    return r->FailMessage("no geom is tagged; accepted: a body with <plugin instance=\"" +
+                          r->instance_name() + "\"/>, or names in the 'geoms' or 'bodies' keys");
   }
   return true;
 }
@@ -258,9 +274,10 @@ void Granular::Compute(const mjModel* m, mjData* d) {
           !motion.angular_velocity.allFinite() || !motion.linear_velocity.allFinite()) {
         if (!warned_nonfinite_) {
           warned_nonfinite_ = true;
-          mju_warning("%s instance '%s': non-finite state (NaN or Inf in qpos/qvel) at t = %g "
-                      "for %s; granular forces set to zero while it lasts",
-                      kGranularPluginName, name_.c_str(), d->time, GeomLabel(m, g).c_str());
+          mju_warning(
+              "%s instance '%s': non-finite state (NaN or Inf in qpos/qvel) at t = %g "
+              "for %s; granular forces set to zero while it lasts",
+              kGranularPluginName, name_.c_str(), d->time, GeomLabel(m, g).c_str());
         }
         for (TaggedGeom& other : geoms_) other.wrench = Wrench();
         return;

@@ -8,11 +8,11 @@
 #ifndef TERRADYN_PLUGIN_GRANULAR_GRANULAR_H_
 #define TERRADYN_PLUGIN_GRANULAR_GRANULAR_H_
 
+#include <mujoco/mujoco.h>
+
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <mujoco/mujoco.h>
 
 #include "plugin/core/force_law.h"
 #include "plugin/core/geom_force.h"

@@ -20,10 +20,13 @@ namespace {
 std::unique_ptr<ForceLaw> MakeLaw(int model) {
   const MediumPreset& p = *FindMediumPreset("poppy_seeds_loose");
   switch (model) {
-    case 0: return std::make_unique<YieldLaw>(YieldCoefficientsAt(p, 0), 1e-3);
-    case 1: return std::make_unique<RftLaw>(RftCoefficientsAt(p, 0), 1e-3, DynamicTerm{});
-    default: return std::make_unique<Rft3dLaw>(p.at_a.alpha_p / kRft3dPlateFactor, 0.3, 1e-3,
-                                               DynamicTerm{});
+    case 0:
+      return std::make_unique<YieldLaw>(YieldCoefficientsAt(p, 0), 1e-3);
+    case 1:
+      return std::make_unique<RftLaw>(RftCoefficientsAt(p, 0), 1e-3, DynamicTerm{});
+    default:
+      return std::make_unique<Rft3dLaw>(p.at_a.alpha_p / kRft3dPlateFactor, 0.3, 1e-3,
+                                        DynamicTerm{});
   }
 }
 
@@ -47,9 +50,9 @@ void BM_GeomForce(benchmark::State& state) {
     benchmark::DoNotOptimize(w);
   }
   state.counters["active_elements"] = active;
-  state.counters["elements_per_s"] = benchmark::Counter(
-      static_cast<double>(active) * static_cast<double>(state.iterations()),
-      benchmark::Counter::kIsRate);
+  state.counters["elements_per_s"] =
+      benchmark::Counter(static_cast<double>(active) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
   state.SetLabel(state.range(0) == 0 ? "yield" : state.range(0) == 1 ? "rft" : "rft3d");
 }
 BENCHMARK(BM_GeomForce)->Arg(0)->Arg(1)->Arg(2);

@@ -1,13 +1,13 @@
 // terradyn.granular through MuJoCo: loaded with mj_loadPluginLibrary, forces checked against the
 // analytic yield laws, lifecycle (copy, threads), and odd states.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <string>
 #include <thread>
 #include <utility>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "tests/plugin/test_util.h"
 
@@ -80,11 +80,13 @@ TEST(Plugin, DragForceMatchesAlphaDWz2) {
   ASSERT_NO_FATAL_FAILURE(Load(Scene(kConfig, R"(
     <body name="blade" pos="0 0 0.04"><plugin instance="bed"/>
       <joint name="x" type="slide" axis="1 0 0"/>
-      <geom type="box" size="0.002 0.025 0.1" mass="0.1"/></body>)"), &l));
+      <geom type="box" size="0.002 0.025 0.1" mass="0.1"/></body>)"),
+                               &l));
   l.d->qvel[0] = 0.05;
   mj_forward(l.m, l.d);
   const double w = 0.05, depth = 0.06;
-  EXPECT_NEAR(l.d->qfrc_passive[0], -kAlphaD * w * depth * depth, 1e-3 * kAlphaD * w * depth * depth);
+  EXPECT_NEAR(l.d->qfrc_passive[0], -kAlphaD * w * depth * depth,
+              1e-3 * kAlphaD * w * depth * depth);
 }
 
 TEST(Plugin, SteppingWithAVelocityServoRecordsTheLaw) {
@@ -117,7 +119,8 @@ TEST(Plugin, YawedPlateOnFreeJointFeelsTheSameForce) {
     Loaded l;
     ASSERT_NO_FATAL_FAILURE(Load(Scene(kConfig, R"(
       <body name="plate"><plugin instance="bed"/><freejoint/>
-        <geom type="box" size="0.02 0.03 0.002" mass="0.1"/></body>)"), &l));
+        <geom type="box" size="0.02 0.03 0.002" mass="0.1"/></body>)"),
+                                 &l));
     const double a = yaw_deg * M_PI / 360;  // half angle
     double* q = l.d->qpos;
     q[2] = 0.002 - depth;
@@ -153,7 +156,9 @@ TEST(Plugin, GeomsAndBodiesKeysTagWithoutABodyReference) {
       <geom name="gc" type="box" size="0.02 0.03 0.002" mass="0.1"/></body>)";
   Loaded l;
   ASSERT_NO_FATAL_FAILURE(Load(Scene(kConfig + R"(<config key="geoms" value="ga"/>
-      <config key="bodies" value="b"/>)", bodies), &l));
+      <config key="bodies" value="b"/>)",
+                                     bodies),
+                               &l));
   for (int i = 0; i < 3; ++i) {
     l.d->qpos[i] = -0.03;
     l.d->qvel[i] = -0.05;
@@ -240,7 +245,8 @@ TEST(Plugin, CopyDataAndParallelThreadsAreBitIdentical) {
   Loaded l;
   ASSERT_NO_FATAL_FAILURE(Load(Scene(kConfig, R"(
     <body name="plate"><plugin instance="bed"/><freejoint/>
-      <geom type="capsule" size="0.01 0.03" mass="0.2"/></body>)"), &l));
+      <geom type="capsule" size="0.01 0.03" mass="0.2"/></body>)"),
+                               &l));
   const std::vector<double> serial = Trajectory(l.m, l.d, 300);
 
   mjData* copy = mj_copyData(nullptr, l.m, l.d);
@@ -267,12 +273,12 @@ TEST(Plugin, CopyDataAndParallelThreadsAreBitIdentical) {
 TEST(Plugin, IntegratorsAllStayFinite) {
   for (const char* integrator : {"Euler", "implicitfast", "implicit", "RK4"}) {
     Loaded l;
-    ASSERT_NO_FATAL_FAILURE(Load(Scene(kConfig, R"(
+    ASSERT_NO_FATAL_FAILURE(
+        Load(Scene(kConfig, R"(
       <body name="ball" pos="0 0 0.05"><plugin instance="bed"/><freejoint/>
         <geom type="sphere" size="0.02" mass="0.3"/></body>)",
-                                       std::string("<option timestep=\"0.001\" integrator=\"") +
-                                           integrator + "\"/>"),
-                                 &l));
+                   std::string("<option timestep=\"0.001\" integrator=\"") + integrator + "\"/>"),
+             &l));
     l.d->qvel[2] = -1;
     for (int i = 0; i < 1000; ++i) mj_step(l.m, l.d);
     for (int i = 0; i < l.m->nq; ++i) EXPECT_TRUE(std::isfinite(l.d->qpos[i])) << integrator;

@@ -1,9 +1,9 @@
 #include "tests/plugin/test_util.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <mutex>
-
-#include <gtest/gtest.h>
 
 namespace terradyn::testing {
 
@@ -28,8 +28,7 @@ mjModel* LoadXml(const std::string& xml, std::string* error) {
   return m;
 }
 
-std::string Scene(const std::string& config, const std::string& bodies,
-                  const std::string& option) {
+std::string Scene(const std::string& config, const std::string& bodies, const std::string& option) {
   return R"(<mujoco>)" + option + R"(
   <extension><plugin plugin="terradyn.granular"><instance name="bed">)" +
          config + R"(</instance></plugin></extension>

@@ -3,9 +3,9 @@
 #ifndef TERRADYN_TESTS_PLUGIN_TEST_UTIL_H_
 #define TERRADYN_TESTS_PLUGIN_TEST_UTIL_H_
 
-#include <string>
-
 #include <mujoco/mujoco.h>
+
+#include <string>
 
 namespace terradyn::testing {
 
