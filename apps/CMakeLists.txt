@@ -1,4 +1,5 @@
-add_library(terradyn_app STATIC common/app.cc common/scene.cc)
+add_library(terradyn_app STATIC common/app.cc common/probe.cc common/scene.cc)
+target_link_libraries(terradyn_app PUBLIC terradyn)
 target_link_libraries(terradyn_app PUBLIC terradyn::mujoco)
 target_include_directories(terradyn_app PUBLIC ${PROJECT_SOURCE_DIR})
 

@@ -7,8 +7,6 @@
 // surface at z = 0, the plugin evaluates it through MuJoCo (mj_forward), and the force (N) and
 // torque about the geom centre (N m) are printed in the world frame.
 
-#include <mujoco/mujoco.h>
-
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -16,8 +14,7 @@
 #include <vector>
 
 #include "apps/common/app.h"
-#include "apps/common/scene.h"
-#include "plugin/granular/granular.h"
+#include "apps/common/probe.h"
 
 namespace terradyn {
 namespace {
@@ -80,10 +77,15 @@ int Main(int argc, char** argv) {
     if (!(s > 0)) app::Die("option --size = '" + opt.Text("size") + "'; accepted: sizes > 0");
   }
 
-  app::SceneParts parts;
-  parts.option = "<compiler angle=\"degree\"/><option gravity=\"0 0 0\"/>";
-  parts.config = {{"model", opt.Text("model")}, {"medium", opt.Text("medium")}};
-  if (!opt.Text("phi").empty()) parts.config.push_back({"phi", opt.Text("phi")});
+  app::Probe probe;
+  probe.shape = shape;
+  probe.size = opt.Text("size");
+  probe.pos = Eigen::Vector3d(pos[0], pos[1], pos[2]);
+  probe.euler = Eigen::Vector3d(euler[0], euler[1], euler[2]);
+  probe.vel = Eigen::Vector3d(vel[0], vel[1], vel[2]);
+  probe.angvel = Eigen::Vector3d(angvel[0], angvel[1], angvel[2]);
+  probe.config = {{"model", opt.Text("model")}, {"medium", opt.Text("medium")}};
+  if (!opt.Text("phi").empty()) probe.config.push_back({"phi", opt.Text("phi")});
   std::stringstream extra(opt.Text("config"));
   std::string item;
   while (std::getline(extra, item, ',')) {
@@ -91,33 +93,15 @@ int Main(int argc, char** argv) {
     if (eq == std::string::npos || eq == 0) {
       app::Die("option --config item '" + item + "'; accepted: key=value");
     }
-    parts.config.push_back({item.substr(0, eq), item.substr(eq + 1)});
+    probe.config.push_back({item.substr(0, eq), item.substr(eq + 1)});
   }
-  parts.worldbody = "<body name=\"probe\" pos=\"" + Join(pos) + "\" euler=\"" + Join(euler) +
-                    "\"><plugin instance=\"bed\"/><freejoint/><geom name=\"probe\" type=\"" +
-                    shape + "\" size=\"" + Join(size) + "\" mass=\"1\"/></body>";
-  mjModel* m = app::LoadModelFromText(app::GranularScene(parts), "the generated scene");
-  mjData* d = mj_makeData(m);
-  mj_kinematics(m, d);
-  // Free joint: linear velocity in the world frame, angular velocity in the body frame.
-  const mjtNum* R = d->xmat + 9 * 1;
-  for (int i = 0; i < 3; ++i) {
-    d->qvel[i] = vel[i];
-    d->qvel[3 + i] = R[i] * angvel[0] + R[3 + i] * angvel[1] + R[6 + i] * angvel[2];
-  }
-  mj_forward(m, d);
-  const Granular* bed = Granular::FromData(m, d, app::FindPluginInstance(m, kGranularPluginName));
-  const Granular::TaggedGeom& g = bed->geoms().front();
+  const app::ProbeResult r = app::EvaluateProbe(probe);
   std::printf("model %s, medium %s: %s of size [%s] at [%s], %lld elements, %d active\n",
-              bed->model().c_str(), opt.Text("medium").c_str(), shape.c_str(), Join(size).c_str(),
-              Join(pos).c_str(), static_cast<long long>(g.elements.size()),
-              g.wrench.active_elements);
-  std::printf("force  (N)   %+.6e %+.6e %+.6e\n", g.wrench.force.x(), g.wrench.force.y(),
-              g.wrench.force.z());
-  std::printf("torque (N m) %+.6e %+.6e %+.6e   (about the geom centre)\n", g.wrench.torque.x(),
-              g.wrench.torque.y(), g.wrench.torque.z());
-  mj_deleteData(d);
-  mj_deleteModel(m);
+              r.model.c_str(), opt.Text("medium").c_str(), shape.c_str(), Join(size).c_str(),
+              Join(pos).c_str(), r.elements, r.active_elements);
+  std::printf("force  (N)   %+.6e %+.6e %+.6e\n", r.force.x(), r.force.y(), r.force.z());
+  std::printf("torque (N m) %+.6e %+.6e %+.6e   (about the geom centre)\n", r.torque.x(),
+              r.torque.y(), r.torque.z());
   return 0;
 }
 

@@ -20,6 +20,32 @@ double TriangleEffectiveDepth(double d0, double d1, double d2) {
   return (d0 + d1 + d2) / 3 - lo * lo * lo / (3 * (mid - lo) * (hi - lo));
 }
 
+bool LeadingShare(const SurfaceElement& e, const Eigen::Matrix3d& rotation,
+                  const Eigen::Vector3d& velocity, Eigen::Vector3d* normal, double* share) {
+  *share = 1;
+  const double speed = velocity.norm();
+  if (!(speed > 0)) return false;
+  const double c = normal->dot(velocity) / speed;
+  if (c <= -e.normal_spread) return false;  // trailing all over
+  if (c >= e.normal_spread) return true;    // leading all over
+  const Eigen::Vector3d u = velocity / speed;
+  const double spread =
+      std::abs(u.dot(rotation * e.normal_u)) + std::abs(u.dot(rotation * e.normal_v));
+  const double hi = c + spread;  // largest n . u over the patch
+  if (!(hi > 0)) return false;
+  if (c - spread >= 0) return true;
+  // n . u varies (to first order linearly) from c - spread to c + spread over the patch: the
+  // share with n . u > 0 leads. Its mean normal has n . u = hi / 2: turn the normal towards u.
+  *share = hi / (2 * spread);
+  const Eigen::Vector3d w = u - c * *normal;
+  const double wn = w.norm();
+  if (wn > 1e-12) {
+    const double turn = std::acos(std::clamp(c, -1.0, 1.0)) - std::acos(0.5 * hi);
+    *normal = std::cos(turn) * *normal + std::sin(turn) * (w / wn);
+  }
+  return true;
+}
+
 Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& motion,
                  double surface_height, const ForceLaw& law) {
   Wrench w;
@@ -42,10 +68,15 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
     }
     if (!(effective > 0)) continue;
     const Eigen::Vector3d r = R * e.center;
-    const Eigen::Vector3d n = R * e.normal;
+    Eigen::Vector3d n = R * e.normal;
     const Eigen::Vector3d v = motion.linear_velocity + motion.angular_velocity.cross(r);
-    if (!(n.dot(v) > 0)) continue;  // trailing (or still): no stress
-    const Eigen::Vector3d f = law.Traction(n, v, effective) * e.area;
+    double share = 1;
+    if (e.normal_spread == 0) {
+      if (!(n.dot(v) > 0)) continue;  // flat: trailing (or still) carries no stress
+    } else if (!LeadingShare(e, R, v, &n, &share)) {
+      continue;
+    }
+    const Eigen::Vector3d f = law.Traction(n, v, effective) * (e.area * share);
     w.force += f;
     w.torque += r.cross(f);
     ++w.active_elements;

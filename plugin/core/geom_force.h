@@ -41,6 +41,14 @@ inline double EffectiveDepth(double center_depth, double half_span) {
 // exact mean of max(0, depth) over the triangle.
 double TriangleEffectiveDepth(double d0, double d1, double d2);
 
+// Leading-edge rule for one element at world velocity `velocity`: false when it trails. A curved
+// patch that the boundary n . v = 0 crosses leads with the share *share of its area, evaluated at
+// the mean normal of that share (written to *normal, which holds the world normal on entry):
+// without this, a patch would switch on or off whole as a curved body turns, an O(element size)
+// error and a jump in force. Flat elements keep the sharp rule (their normal is exact).
+bool LeadingShare(const SurfaceElement& e, const Eigen::Matrix3d& rotation,
+                  const Eigen::Vector3d& velocity, Eigen::Vector3d* normal, double* share);
+
 // Net wrench on a geom below a horizontal free surface at height surface_height. Allocates
 // nothing. The caller skips geoms wholly above the surface (bounding radius) before calling.
 Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& motion,

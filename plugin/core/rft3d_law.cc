@@ -61,11 +61,13 @@ Eigen::Vector3d Rft3dGenericAlpha(const Eigen::Vector3d& n, const Eigen::Vector3
   Eigen::Vector3d r;
   if (!Horizontal(u, &r) && !Horizontal(n, &r)) r = Eigen::Vector3d::UnitX();
   const Eigen::Vector3d theta = z.cross(r);
-  const double nr = n.dot(r), nz = std::clamp(n.z(), -1.0, 1.0);
-  const double a = std::acos(nz);
+  const double nr = n.dot(r), nz = n.z();
+  // acos(n_z) and acos(u.r) by atan2: accurate also one rounding step away from +-1.
+  const double a = std::atan2(std::hypot(n.x(), n.y()), nz);
   const double beta = nr >= 0 ? (nz >= 0 ? -a : kPi - a) : (nz >= 0 ? a : -kPi + a);
-  const double ur = std::clamp(u.dot(r), -1.0, 1.0);
-  const double gamma = u.z() > 0 ? -std::acos(ur) : std::acos(ur);
+  // r is u's horizontal direction (or u is vertical), so u.r = |u_h| and gamma, negative moving
+  // up, is the angle of u below the horizontal.
+  const double gamma = std::atan2(-u.z(), std::hypot(u.x(), u.y()));
   const double nt = n.dot(theta);
   const double psi = (std::abs(nr) > 1e-12 || std::abs(nt) > 1e-12) ? std::atan2(nt, nr) : 0.0;
 

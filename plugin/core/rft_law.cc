@@ -29,15 +29,27 @@ Alpha2d LiAlpha(const RftCoefficients& c, double beta, double gamma) {
   return LiAlphaTrig(c, std::cos(2 * beta), std::sin(2 * beta), std::cos(gamma), std::sin(gamma));
 }
 
-// Treers, Cao & Stuart (2021), fitted weights [code: the authors' repository].
-double TreersInPlaneWeight(double v) {
-  v = std::clamp(v, 0.0, 1.0);
+// Treers, Cao & Stuart (2021), fitted weights [code: the authors' repository]. The published
+// constants are rounded, so the raw fits reach 0.99999751 (in-plane) and 0.99999951 (sideways) at
+// v = 1; each is divided by its own value at 1 so that motion wholly in one part is exactly that
+// part's force (in-plane motion exactly Li 2013).
+namespace {
+double InPlaneFit(double v) {
   return 1.993927 * (std::atanh(1.611468 * v - 0.973746) + std::atanh(0.973746)) / 5.810836;
+}
+double SidewaysFit(double v) {
+  return 0.440850 * (std::tanh(3.62264 * v - 1.60911) + std::tanh(1.60911)) / 0.832325;
+}
+}  // namespace
+
+double TreersInPlaneWeight(double v) {
+  static const double at_one = InPlaneFit(1.0);
+  return InPlaneFit(std::clamp(v, 0.0, 1.0)) / at_one;
 }
 
 double TreersSidewaysWeight(double v) {
-  v = std::clamp(v, 0.0, 1.0);
-  return 0.440850 * (std::tanh(3.62264 * v - 1.60911) + std::tanh(1.60911)) / 0.832325;
+  static const double at_one = SidewaysFit(1.0);
+  return SidewaysFit(std::clamp(v, 0.0, 1.0)) / at_one;
 }
 
 RftLaw::RftLaw(const RftCoefficients& coefficients, double regularization_speed,

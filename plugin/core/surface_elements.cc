@@ -93,9 +93,17 @@ long long AddEllipsoidPatches(const Vector3d& offset, const Vector3d& radii, dou
       const Vector3d dq_dt(std::cos(tm) * std::cos(pm), std::cos(tm) * std::sin(pm), -std::sin(tm));
       const Vector3d dq_dp(-std::sin(tm) * std::sin(pm), std::sin(tm) * std::cos(pm), 0);
       const Vector3d m_inv_q = q.cwiseQuotient(radii);
+      const auto normal_at = [&radii](double t, double p) {
+        return Vector3d(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t))
+            .cwiseQuotient(radii)
+            .normalized();
+      };
       SurfaceElement e;
       e.center = offset + radii.cwiseProduct(q);
       e.normal = m_inv_q.normalized();
+      e.normal_u = 0.5 * (normal_at(t2, pm) - normal_at(t1, pm));
+      e.normal_v = 0.5 * (normal_at(tm, pm + 0.5 * dp) - normal_at(tm, pm - 0.5 * dp));
+      e.normal_spread = e.normal_u.norm() + e.normal_v.norm();
       e.half_u = radii.cwiseProduct(dq_dt) * (0.5 * dt);
       e.half_v = radii.cwiseProduct(dq_dp) * (0.5 * dp);
       e.area = unit_area * det * m_inv_q.norm();
@@ -119,6 +127,8 @@ long long AddCylinderSide(double r, double half_length, double h,
       SurfaceElement e;
       e.center = r * radial + Vector3d(0, 0, -half_length + (static_cast<double>(iz) + 0.5) * dz);
       e.normal = radial;
+      e.normal_u = tangent * std::sin(0.5 * dp);
+      e.normal_spread = std::sin(0.5 * dp);
       e.half_u = tangent * (0.5 * r * dp);
       e.half_v = Vector3d(0, 0, 0.5 * dz);
       e.area = r * dp * dz;

@@ -21,6 +21,12 @@ struct SurfaceElement {
   Eigen::Vector3d half_u;  // geom frame, half of the first edge, m
   Eigen::Vector3d half_v;  // geom frame, half of the second edge, m
   double area;             // m^2
+  // Curved patches only (zero on flat faces): half the change of the unit normal across the patch
+  // along each edge, and |normal_u| + |normal_v|. GeomForce uses them to weight a patch that the
+  // leading/trailing boundary (n . v = 0) crosses by its leading share.
+  Eigen::Vector3d normal_u = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal_v = Eigen::Vector3d::Zero();
+  double normal_spread = 0;
   // A triangle (mesh) element: its vertices are center - half_u - 2/3 half_v,
   // center + half_u - 2/3 half_v and center + 4/3 half_v. Otherwise a parallelogram (or a patch
   // of a curved surface) spanned by center +- half_u +- half_v.

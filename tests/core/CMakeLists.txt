@@ -7,3 +7,9 @@ add_executable(core_test
 target_link_libraries(core_test PRIVATE terradyn_core GTest::gtest_main)
 gtest_discover_tests(core_test TEST_PREFIX core.)
 
+# Unit tests of the resistive force theory models (Li 2013 / Treers 2021, Agarwal 2023).
+add_executable(core_rft_test
+  rft_law_test.cc
+  rft3d_law_test.cc)
+target_link_libraries(core_rft_test PRIVATE terradyn_core GTest::gtest_main)
+gtest_discover_tests(core_rft_test TEST_PREFIX core.)
