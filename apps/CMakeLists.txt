@@ -15,3 +15,7 @@ target_link_libraries(terradyn_lift PRIVATE terradyn terradyn_app)
 # Force and torque on one geom from the command line.
 add_executable(terradyn_force force/force.cc)
 target_link_libraries(terradyn_force PRIVATE terradyn terradyn_app)
+
+# Net force against element size per shape and model (the element_size default).
+add_executable(terradyn_convergence convergence/convergence.cc)
+target_link_libraries(terradyn_convergence PRIVATE terradyn_app)

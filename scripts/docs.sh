@@ -9,4 +9,6 @@ cd "$ROOT"
 .venv/bin/python scripts/plot_penetration.py results/penetration --docs docs/figures
 ./build/bin/terradyn_lift --out results/lift
 .venv/bin/python scripts/plot_lift.py results/lift --docs docs/figures
+./build/bin/terradyn_convergence --out results/convergence
+.venv/bin/python scripts/plot_convergence.py results/convergence --docs docs/figures
 .venv/bin/python scripts/write_results.py results docs/results.md

@@ -125,6 +125,35 @@ def lift_section(results):
     return lines
 
 
+def convergence_section(results):
+    with open(results / "convergence" / "convergence.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    lines = [
+        "",
+        "## Element-size convergence",
+        "",
+        "Net force on three geoms against element size, for each model, relative to 0.5 mm elements",
+        "(`terradyn_convergence`, through the plugin). The default is 5 mm.",
+        "",
+        "![Convergence](figures/convergence.png)",
+        "",
+        "| case | model | difference at 5 mm | at 2.5 mm |",
+        "|---|---|---|---|",
+    ]
+    for r5 in rows:
+        if abs(float(r5["element_size_m"]) - 0.005) > 1e-12:
+            continue
+        r25 = next(r for r in rows if r["case"] == r5["case"] and r["model"] == r5["model"]
+                   and abs(float(r["element_size_m"]) - 0.0025) < 1e-12)
+        lines.append(f"| {r5['case']} | `{r5['model']}` | "
+                     f"{100 * float(r5['relative_difference']):.2f}% | "
+                     f"{100 * float(r25['relative_difference']):.2f}% |")
+    worst = max(float(r["relative_difference"]) for r in rows
+                if abs(float(r["element_size_m"]) - 0.005) < 1e-12)
+    lines += ["", f"Worst case at the default: {100 * worst:.2f}% (the issue asks for under 1%)."]
+    return lines
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
@@ -139,6 +168,8 @@ def main():
     text += penetration_section(results)
     if (results / "lift" / "lift.csv").exists():
         text += lift_section(results)
+    if (results / "convergence" / "convergence.csv").exists():
+        text += convergence_section(results)
     out.write_text("\n".join(text) + "\n")
     print(f"Wrote {out}")
 

@@ -5,6 +5,19 @@
 
 namespace terradyn {
 
+double ParallelogramEffectiveDepth(double center_depth, double span_u, double span_v) {
+  double a = std::abs(span_u), b = std::abs(span_v);
+  if (a < b) std::swap(a, b);  // a >= b
+  if (center_depth >= a + b) return center_depth;
+  if (center_depth <= -(a + b)) return 0;
+  if (b <= 1e-6 * a) return EffectiveDepth(center_depth, a);
+  // E[max(0, d + A + B)], A ~ U[-a, a], B ~ U[-b, b]: the second difference of R(x) = max(0, x)^3/6
+  // over the four corners, divided by the area 4 a b of the (s, t) square.
+  const auto r3 = [](double x) { return x > 0 ? x * x * x / 6 : 0.0; };
+  const double d = center_depth;
+  return (r3(d + a + b) - r3(d + a - b) - r3(d - a + b) + r3(d - a - b)) / (4 * a * b);
+}
+
 double TriangleEffectiveDepth(double d0, double d1, double d2) {
   // Sort so that lo <= mid <= hi.
   double lo = std::min({d0, d1, d2}), hi = std::max({d0, d1, d2});
@@ -62,9 +75,8 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
       effective = TriangleEffectiveDepth(depth + hu + 2 * hv / 3, depth - hu + 2 * hv / 3,
                                          depth - 4 * hv / 3);
     } else {
-      const double half_span = std::abs(hu) + std::abs(hv);
-      if (depth <= -half_span) continue;
-      effective = EffectiveDepth(depth, half_span);
+      if (depth <= -(std::abs(hu) + std::abs(hv))) continue;
+      effective = ParallelogramEffectiveDepth(depth, hu, hv);
     }
     if (!(effective > 0)) continue;
     const Eigen::Vector3d r = R * e.center;
@@ -76,7 +88,7 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
     } else if (!LeadingShare(e, R, v, &n, &share)) {
       continue;
     }
-    const Eigen::Vector3d f = law.Traction(n, v, effective) * (e.area * share);
+    const Eigen::Vector3d f = law.Traction(n, v, effective, e.normal_spread) * (e.area * share);
     w.force += f;
     w.torque += r.cross(f);
     ++w.active_elements;

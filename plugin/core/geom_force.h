@@ -27,15 +27,19 @@ struct Wrench {
   int active_elements = 0;                           // submerged and leading
 };
 
-// Integral of max(0, depth) over an element whose depth varies linearly from
-// center_depth - half_span to center_depth + half_span (uniformly in between), per unit area.
-// Exact for a rectangle with one edge vertical; a smooth approximation otherwise.
+// Mean of max(0, depth) over an element whose depth varies linearly from center_depth - half_span
+// to center_depth + half_span, uniformly in between. Exact for a rectangle with one edge vertical.
 inline double EffectiveDepth(double center_depth, double half_span) {
   if (center_depth >= half_span) return center_depth;
   if (center_depth <= -half_span) return 0;
   const double s = center_depth + half_span;
   return s * s / (4 * half_span);
 }
+
+// The same for a parallelogram whose depth varies linearly by +-span_u and +-span_v along its two
+// edges: the depth is then spread as the sum of two uniforms (a trapezoid), and the mean of
+// max(0, depth) is exact. Reduces to EffectiveDepth(center_depth, span) when one span is 0.
+double ParallelogramEffectiveDepth(double center_depth, double span_u, double span_v);
 
 // The same for a triangle whose vertices lie at depths d0, d1, d2 (depth linear over it): the
 // exact mean of max(0, depth) over the triangle.

@@ -108,8 +108,8 @@ Rft3dLaw::Rft3dLaw(double xi_n, double surface_friction, double regularization_s
                    DynamicTerm dynamic)
     : xi_n_(xi_n), mu_s_(surface_friction), v_reg_(regularization_speed), dynamic_(dynamic) {}
 
-Eigen::Vector3d Rft3dLaw::Traction(const Eigen::Vector3d& n, const Eigen::Vector3d& v,
-                                   double depth) const {
+Eigen::Vector3d Rft3dLaw::Traction(const Eigen::Vector3d& n, const Eigen::Vector3d& v, double depth,
+                                   double) const {
   const double speed2 = v.squaredNorm();
   if (!(speed2 > 0)) return Eigen::Vector3d::Zero();
   const double speed = std::sqrt(speed2);

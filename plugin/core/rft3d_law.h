@@ -43,7 +43,7 @@ class Rft3dLaw : public ForceLaw {
   Rft3dLaw(double xi_n, double surface_friction, double regularization_speed, DynamicTerm dynamic);
 
   Eigen::Vector3d Traction(const Eigen::Vector3d& normal, const Eigen::Vector3d& velocity,
-                           double depth) const override;
+                           double depth, double normal_spread = 0) const override;
 
  private:
   double xi_n_, mu_s_, v_reg_;

@@ -56,8 +56,8 @@ RftLaw::RftLaw(const RftCoefficients& coefficients, double regularization_speed,
                DynamicTerm dynamic)
     : c_(coefficients), v_reg_(regularization_speed), dynamic_(dynamic) {}
 
-Eigen::Vector3d RftLaw::Traction(const Eigen::Vector3d& n, const Eigen::Vector3d& v,
-                                 double depth) const {
+Eigen::Vector3d RftLaw::Traction(const Eigen::Vector3d& n, const Eigen::Vector3d& v, double depth,
+                                 double) const {
   const double speed2 = v.squaredNorm();
   if (!(speed2 > 0)) return Eigen::Vector3d::Zero();
   const double speed = std::sqrt(speed2);

@@ -52,7 +52,7 @@ class RftLaw : public ForceLaw {
   RftLaw(const RftCoefficients& coefficients, double regularization_speed, DynamicTerm dynamic);
 
   Eigen::Vector3d Traction(const Eigen::Vector3d& normal, const Eigen::Vector3d& velocity,
-                           double depth) const override;
+                           double depth, double normal_spread = 0) const override;
 
  private:
   RftCoefficients c_;

@@ -1,5 +1,6 @@
 #include "plugin/core/yield_law.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace terradyn {
@@ -11,8 +12,8 @@ constexpr double kSlideAngle = 0.01;
 YieldLaw::YieldLaw(const YieldCoefficients& coefficients, double regularization_speed)
     : c_(coefficients), v_reg_(regularization_speed) {}
 
-Eigen::Vector3d YieldLaw::Traction(const Eigen::Vector3d& n, const Eigen::Vector3d& v,
-                                   double depth) const {
+Eigen::Vector3d YieldLaw::Traction(const Eigen::Vector3d& n, const Eigen::Vector3d& v, double depth,
+                                   double normal_spread) const {
   const double speed2 = v.squaredNorm();
   if (!(speed2 > 0)) return Eigen::Vector3d::Zero();
   const double speed = std::sqrt(speed2);
@@ -28,10 +29,15 @@ Eigen::Vector3d YieldLaw::Traction(const Eigen::Vector3d& n, const Eigen::Vector
   Eigen::Vector3d t = -sigma * n;
   if (c_.friction > 0) {
     // Sliding direction of the unit velocity, smoothed over kSlideAngle so that it stays
-    // continuous when the motion turns normal to the face; scale-free, hence rate-independent.
+    // continuous when the motion turns normal to the face; scale-free, hence rate-independent. On a
+    // curved patch the sliding direction turns across the patch (it flips at the stagnation line
+    // of a cylinder): smooth over half the patch's normal spread too, so that the patch gets about
+    // its average (half: measured best trade between that error and the smoothing's own,
+    // terradyn_convergence).
     const Eigen::Vector3d ut = u - un * n;
     const double st2 = ut.squaredNorm();
-    if (st2 > 0) t -= (c_.friction * sigma / std::sqrt(st2 + kSlideAngle * kSlideAngle)) * ut;
+    const double eps = std::max(kSlideAngle, 0.5 * normal_spread);
+    if (st2 > 0) t -= (c_.friction * sigma / std::sqrt(st2 + eps * eps)) * ut;
   }
   return t;
 }

@@ -31,7 +31,7 @@ class YieldLaw : public ForceLaw {
   YieldLaw(const YieldCoefficients& coefficients, double regularization_speed);
 
   Eigen::Vector3d Traction(const Eigen::Vector3d& normal, const Eigen::Vector3d& velocity,
-                           double depth) const override;
+                           double depth, double normal_spread = 0) const override;
 
   const YieldCoefficients& coefficients() const { return c_; }
 

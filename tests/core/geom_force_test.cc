@@ -120,7 +120,8 @@ Vector3d RandomVector(std::mt19937* rng, double scale) {
 // break the ForceLaw contract (trailing element, depth not positive).
 class DepthPressure : public ForceLaw {
  public:
-  Vector3d Traction(const Vector3d& normal, const Vector3d& velocity, double depth) const override {
+  Vector3d Traction(const Vector3d& normal, const Vector3d& velocity, double depth,
+                    double /*normal_spread*/) const override {
     if (!(normal.dot(velocity) > 0) || !(depth > 0)) ++violations_;
     return -depth * normal;
   }
@@ -620,10 +621,15 @@ void CheckConvergence(const Case& c, bool monotone, double max_change) {
   std::printf("[ convergence ]   5 mm -> 2.5 mm: relative change %.3e\n", change);
   ::testing::Test::RecordProperty("change_5_to_2.5_mm", std::to_string(change));
   EXPECT_LT(change, max_change) << c.name << ": halving the default element size";
+  // The error falls as elements shrink, until it is below 1e-3, where the residual (smoothing,
+  // roundoff in the reference) need not be monotone.
   if (monotone) {
-    EXPECT_GT(errors[0], errors[2]) << c.name << ": error at 8 mm vs 4 mm";
-    EXPECT_GT(errors[2], errors[4]) << c.name << ": error at 4 mm vs 2 mm";
-    EXPECT_GT(errors[4], errors[5]) << c.name << ": error at 2 mm vs 1 mm";
+    const auto falls = [&](size_t coarse, size_t fine) {
+      return errors[coarse] > errors[fine] || errors[coarse] < 1e-3;
+    };
+    EXPECT_TRUE(falls(0, 2)) << c.name << ": error at 8 mm vs 4 mm";
+    EXPECT_TRUE(falls(2, 4)) << c.name << ": error at 4 mm vs 2 mm";
+    EXPECT_TRUE(falls(4, 5)) << c.name << ": error at 2 mm vs 1 mm";
   }
   EXPECT_LT(errors[5], 0.01) << c.name << ": 1 mm vs 0.5 mm";
 }
