@@ -19,3 +19,10 @@ target_link_libraries(terradyn_force PRIVATE terradyn terradyn_app)
 # Net force against element size per shape and model (the element_size default).
 add_executable(terradyn_convergence convergence/convergence.cc)
 target_link_libraries(terradyn_convergence PRIVATE terradyn_app)
+
+# Apps with their own folder and CMakeLists (robots, rendering).
+foreach(app_dir sandbot render)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app_dir}/CMakeLists.txt)
+    add_subdirectory(${app_dir})
+  endif()
+endforeach()

@@ -7,6 +7,13 @@ if(TERRADYN_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()
 
+# Test folders with their own CMakeLists (robots, rendering).
+foreach(test_dir sandbot render)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${test_dir}/CMakeLists.txt)
+    add_subdirectory(${test_dir})
+  endif()
+endforeach()
+
 # Python: the plugin loads with mujoco.mj_loadPluginLibrary into the pinned wheel's MuJoCo.
 add_test(NAME python.plugin
          COMMAND ${TERRADYN_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
