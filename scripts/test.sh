@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Runs every test: set-up (if needed, building with -Werror), then ctest (C++ core and plugin
-# tests, and the Python test against the pinned mujoco wheel).
+# Runs every test: set-up (if needed), a build with -Werror in build/werror (apart from the
+# demo's build/, so that switching between the two commands never rebuilds everything), then ctest
+# (C++ core and plugin tests, style, and the Python test against the pinned mujoco wheel).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+export TERRADYN_BUILD_DIR="$ROOT/build/werror"
 TERRADYN_WERROR=ON "$ROOT/scripts/setup.sh"
 echo "[terradyn test] running ctest"
-ctest --test-dir "$ROOT/build" --output-on-failure -j "$(nproc)"
+ctest --test-dir "$TERRADYN_BUILD_DIR" --output-on-failure -j "$(nproc)"
