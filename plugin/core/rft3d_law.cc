@@ -23,7 +23,7 @@ constexpr double kC3[20] = {-0.02634, -0.03436, 0.45256, 0.00835,  0.02553, -1.3
                             0.01487,  -0.02730, 0.10911, -0.04097, 0.07881, -0.27519};
 
 bool Horizontal(const Eigen::Vector3d& a, Eigen::Vector3d* out) {
-  const double h = std::hypot(a.x(), a.y());
+  const double h = std::sqrt(a.x() * a.x() + a.y() * a.y());
   if (!(h > 1e-12)) return false;
   *out = Eigen::Vector3d(a.x() / h, a.y() / h, 0);
   return true;
@@ -61,18 +61,23 @@ Eigen::Vector3d Rft3dGenericAlpha(const Eigen::Vector3d& n, const Eigen::Vector3
   Eigen::Vector3d r;
   if (!Horizontal(u, &r) && !Horizontal(n, &r)) r = Eigen::Vector3d::UnitX();
   const Eigen::Vector3d theta = z.cross(r);
-  const double nr = n.dot(r), nz = n.z();
-  // acos(n_z) and acos(u.r) by atan2: accurate also one rounding step away from +-1.
-  const double a = std::atan2(std::hypot(n.x(), n.y()), nz);
-  const double beta = nr >= 0 ? (nz >= 0 ? -a : kPi - a) : (nz >= 0 ? a : -kPi + a);
-  // r is u's horizontal direction (or u is vertical), so u.r = |u_h| and gamma, negative moving
-  // up, is the angle of u below the horizontal.
-  const double gamma = std::atan2(-u.z(), std::hypot(u.x(), u.y()));
-  const double nt = n.dot(theta);
-  const double psi = (std::abs(nr) > 1e-12 || std::abs(nt) > 1e-12) ? std::atan2(nt, nr) : 0.0;
-
-  const double sb = std::sin(beta), cb = std::cos(beta), sg = std::sin(gamma), cg = std::cos(gamma),
-               sp = std::sin(psi), cp = std::cos(psi);
+  // The paper's angles enter only through their sines and cosines, which follow from the vectors
+  // without trigonometric calls: with a = acos(n_z), cos a = n_z and sin a = |n_h|; beta is -a,
+  // pi - a, a or -pi + a by the signs of n.r and n.z; gamma is the angle of u below the horizontal
+  // (r is u's horizontal direction, or u is vertical); psi the angle of n_h from r towards theta.
+  const double nr = n.dot(r), nt = n.dot(theta), nz = n.z();
+  const double nh = std::sqrt(n.x() * n.x() + n.y() * n.y());
+  double cb, sb;
+  if (nr >= 0) {
+    cb = nz >= 0 ? nz : -nz;
+    sb = nz >= 0 ? -nh : nh;
+  } else {
+    cb = nz >= 0 ? nz : -nz;
+    sb = nz >= 0 ? nh : -nh;
+  }
+  const double cg = std::sqrt(u.x() * u.x() + u.y() * u.y()), sg = -u.z();
+  double cp = 1, sp = 0;
+  if (nh > 1e-12) cp = nr / nh, sp = nt / nh;
   const double x1 = sg, x2 = cb, x3 = cp * cg * sb + sg * cb;
   const double T[20] = {1,
                         x1,

@@ -8,7 +8,7 @@ namespace {
 
 // Unit horizontal direction of a vector, or false when it is (nearly) vertical.
 bool Horizontal(const Eigen::Vector3d& a, Eigen::Vector3d* out) {
-  const double h = std::hypot(a.x(), a.y());
+  const double h = std::sqrt(a.x() * a.x() + a.y() * a.y());
   if (!(h > 1e-12)) return false;
   *out = Eigen::Vector3d(a.x() / h, a.y() / h, 0);
   return true;
@@ -52,6 +52,35 @@ double TreersSidewaysWeight(double v) {
   return SidewaysFit(std::clamp(v, 0.0, 1.0)) / at_one;
 }
 
+namespace {
+// The two weights tabulated on [0, 1] for the hot path (linear interpolation; the tables' error
+// is below 5e-7, tested against the closed forms).
+constexpr int kTableSize = 16384;
+struct WeightTables {
+  double in_plane[kTableSize + 1], sideways[kTableSize + 1];
+  WeightTables() {
+    for (int i = 0; i <= kTableSize; ++i) {
+      const double v = static_cast<double>(i) / kTableSize;
+      in_plane[i] = TreersInPlaneWeight(v);
+      sideways[i] = TreersSidewaysWeight(v);
+    }
+  }
+};
+const WeightTables& Tables() {
+  static const WeightTables tables;
+  return tables;
+}
+double Lookup(const double* table, double v) {
+  const double x = std::clamp(v, 0.0, 1.0) * kTableSize;
+  const int i = std::min(static_cast<int>(x), kTableSize - 1);
+  const double f = x - i;
+  return table[i] + f * (table[i + 1] - table[i]);
+}
+}  // namespace
+
+double TreersInPlaneWeightFast(double v) { return Lookup(Tables().in_plane, v); }
+double TreersSidewaysWeightFast(double v) { return Lookup(Tables().sideways, v); }
+
 RftLaw::RftLaw(const RftCoefficients& coefficients, double regularization_speed,
                DynamicTerm dynamic)
     : c_(coefficients), v_reg_(regularization_speed), dynamic_(dynamic) {}
@@ -88,12 +117,12 @@ Eigen::Vector3d RftLaw::Traction(const Eigen::Vector3d& n, const Eigen::Vector3d
     double cb = nz, sb = -nr;
     if (cb < 0 || (cb == 0 && sb < 0)) cb = -cb, sb = -sb;
     const Alpha2d a = LiAlphaTrig(c_, cb * cb - sb * sb, 2 * sb * cb, cosg, sing);
-    t += TreersInPlaneWeight(wp) * (-a.x * r + a.z * z);
+    t += TreersInPlaneWeightFast(wp) * (-a.x * r + a.z * z);
   }
   if (ws > 1e-12) {
     // Sideways drag along the element's horizontal tangent, alpha_x(0, 0) of the 2D set.
     const double alpha_s = c_.c01 + c_.c11 + c_.cm11;
-    t -= TreersSidewaysWeight(ws) * alpha_s * (us > 0 ? side : Eigen::Vector3d(-side));
+    t -= TreersSidewaysWeightFast(ws) * alpha_s * (us > 0 ? side : Eigen::Vector3d(-side));
   }
   const double ratio = speed / v_reg_;
   t *= depth * (ratio < 20 ? std::tanh(ratio) : 1.0);

@@ -39,6 +39,9 @@ Alpha2d LiAlphaTrig(const RftCoefficients& c, double cos2b, double sin2b, double
 // Treers 2021 weights (v in [0, 1]).
 double TreersInPlaneWeight(double v);
 double TreersSidewaysWeight(double v);
+// The same from tables (what RftLaw uses; within 5e-7 of the closed forms).
+double TreersInPlaneWeightFast(double v);
+double TreersSidewaysWeightFast(double v);
 
 // The dynamic (macro-inertial) term of Agarwal, Karsai, Goldman & Kamrin, Sci. Adv. 7:eabe0631
 // (2021): -n lambda rho (n.v)^2 on a leading element; off when lambda = 0.

@@ -139,7 +139,8 @@ TEST(RftLaw, TreersSplitsSidewaysMotion) {
                                                         : std::sin(phi) < 0 ? -1
                                                                             : 0,
                                                         0));
-    EXPECT_LT((t - expected).norm(), 1e-9 * expected.norm()) << "phi " << phi_deg;
+    // 1e-6: RftLaw reads the weights from tables (TreersTables bounds their error by 5e-7).
+    EXPECT_LT((t - expected).norm(), 1e-6 * expected.norm()) << "phi " << phi_deg;
   }
 }
 
@@ -161,7 +162,7 @@ TEST(RftLaw, TreersInPlanePartUsesLiAngles) {
       kDepth * (TreersInPlaneWeight(wp) * Vector3d(-a.x, 0, a.z) -
                 TreersSidewaysWeight(u.y()) * 0.136 * kZeta * Vector3d::UnitY());
   const Vector3d t = law.Traction(q * n, 0.3 * (q * u), kDepth);
-  EXPECT_LT((t - q * expected).norm(), 1e-9 * expected.norm());
+  EXPECT_LT((t - q * expected).norm(), 1e-6 * expected.norm());
 }
 
 // Motion in the vertical plane of the normal is Li 2013 exactly (up to the in-plane weight at
@@ -352,6 +353,24 @@ TEST(RftLaw, NeverPushesAlongTheMotionForAnyPreset) {
       }
     }
   }
+}
+
+}  // namespace
+}  // namespace terradyn
+
+namespace terradyn {
+namespace {
+
+TEST(TreersTables, MatchTheClosedFormsWithin5e7) {
+  double worst = 0;
+  for (int i = 0; i <= 100000; ++i) {
+    const double v = i / 100000.0;
+    worst = std::max(worst, std::abs(TreersInPlaneWeightFast(v) - TreersInPlaneWeight(v)));
+    worst = std::max(worst, std::abs(TreersSidewaysWeightFast(v) - TreersSidewaysWeight(v)));
+  }
+  EXPECT_LT(worst, 5e-7);
+  EXPECT_EQ(TreersInPlaneWeightFast(1.0), TreersInPlaneWeight(1.0));
+  EXPECT_EQ(TreersSidewaysWeightFast(0.0), TreersSidewaysWeight(0.0));
 }
 
 }  // namespace
