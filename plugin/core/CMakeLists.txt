@@ -1,5 +1,6 @@
 # The physics core: media, force laws, surface elements. Plain C++ and Eigen, no MuJoCo.
 add_library(terradyn_core STATIC
+  force_law.cc
   geom_force.cc
   medium.cc
   surface_elements.cc

@@ -1,6 +1,11 @@
 // The interface every granular force law implements: the traction on one leading, submerged
 // surface element. Force laws are pure functions of their arguments and hold only constants, so
 // one instance serves any number of threads.
+//
+// A law supplies the rate-independent (quasi-static) traction for a direction of motion; the base
+// class adds what all laws share: the smooth onset of motion, tanh(|v| / v_reg), and the dynamic
+// (macro-inertial) term of Agarwal, Karsai, Goldman & Kamrin, Sci. Adv. 7:eabe0631 (2021),
+// -n lambda rho (n.v)^2 on a leading element (off when lambda = 0).
 
 #ifndef TERRADYN_PLUGIN_CORE_FORCE_LAW_H_
 #define TERRADYN_PLUGIN_CORE_FORCE_LAW_H_
@@ -10,17 +15,48 @@
 
 namespace terradyn {
 
+struct DynamicTerm {
+  double lambda = 0;   // dimensionless, O(1)
+  double density = 0;  // bulk density of the medium, kg/m^3
+};
+
 class ForceLaw {
  public:
+  // regularization_speed > 0 (m/s); the plugin validates it.
+  explicit ForceLaw(double regularization_speed, DynamicTerm dynamic = {})
+      : v_reg_(regularization_speed), dynamic_(dynamic) {}
   virtual ~ForceLaw() = default;
 
-  // Traction (N/m^2) on an element with world-frame outward unit normal `normal` moving with
-  // world-frame velocity `velocity` (m/s) at effective depth `depth` > 0 (m). Called only for
-  // leading elements (normal . velocity > 0). z is up. `normal_spread` (0 for flat faces) is how
-  // far the true surface's normal turns across a curved element (SurfaceElement::normal_spread):
-  // a law whose traction turns sharply with the normal may smooth over it.
-  virtual Eigen::Vector3d Traction(const Eigen::Vector3d& normal, const Eigen::Vector3d& velocity,
-                                   double depth, double normal_spread = 0) const = 0;
+  // Rate-independent traction (N/m^2) on an element with world-frame outward unit normal `normal`
+  // moving in the unit direction `direction` (normal . direction > 0) at effective depth
+  // `depth` > 0 (m); z is up. `normal_spread` (0 for flat faces) is how far the true surface's
+  // normal turns across a curved element (SurfaceElement::normal_spread): a law whose traction
+  // turns sharply with the normal may smooth over it.
+  virtual Eigen::Vector3d QuasiStatic(const Eigen::Vector3d& normal,
+                                      const Eigen::Vector3d& direction, double depth,
+                                      double normal_spread) const = 0;
+
+  // Traction on an element moving with velocity `velocity` (m/s): zero unless normal . velocity
+  // > 0, else QuasiStatic(normal, velocity / |velocity|, ...) tanh(|velocity| / v_reg) plus the
+  // dynamic term.
+  Eigen::Vector3d Traction(const Eigen::Vector3d& normal, const Eigen::Vector3d& velocity,
+                           double depth, double normal_spread = 0) const {
+    return Traction(normal, velocity, velocity, depth, normal_spread, v_reg_);
+  }
+
+  // The general form: the direction, the leading test and the onset factor come from `motion`
+  // (the element's velocity plus the grains' strain velocity, see GeomForce), the dynamic term
+  // from the element's own `velocity`, the onset from `regularization_speed`.
+  Eigen::Vector3d Traction(const Eigen::Vector3d& normal, const Eigen::Vector3d& motion,
+                           const Eigen::Vector3d& velocity, double depth, double normal_spread,
+                           double regularization_speed) const;
+
+  double regularization_speed() const { return v_reg_; }
+  const DynamicTerm& dynamic() const { return dynamic_; }
+
+ private:
+  double v_reg_;
+  DynamicTerm dynamic_;
 };
 
 }  // namespace terradyn

@@ -60,7 +60,9 @@ bool LeadingShare(const SurfaceElement& e, const Eigen::Matrix3d& rotation,
 }
 
 Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& motion,
-                 double surface_height, const ForceLaw& law) {
+                 double surface_height, const ForceLaw& law, const Eigen::Vector3d& strain_velocity,
+                 double regularization_speed) {
+  const double v_reg = regularization_speed > 0 ? regularization_speed : law.regularization_speed();
   Wrench w;
   const Eigen::Matrix3d& R = motion.rotation;
   const Eigen::Vector3d up = R.row(2).transpose();  // world z in the geom frame
@@ -82,13 +84,15 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
     const Eigen::Vector3d r = R * e.center;
     Eigen::Vector3d n = R * e.normal;
     const Eigen::Vector3d v = motion.linear_velocity + motion.angular_velocity.cross(r);
+    const Eigen::Vector3d m = v + strain_velocity;  // direction of motion against the grains
     double share = 1;
     if (e.normal_spread == 0) {
-      if (!(n.dot(v) > 0)) continue;  // flat: trailing (or still) carries no stress
-    } else if (!LeadingShare(e, R, v, &n, &share)) {
+      if (!(n.dot(m) > 0)) continue;  // flat: trailing (or still) carries no stress
+    } else if (!LeadingShare(e, R, m, &n, &share)) {
       continue;
     }
-    const Eigen::Vector3d f = law.Traction(n, v, effective, e.normal_spread) * (e.area * share);
+    const Eigen::Vector3d f =
+        law.Traction(n, m, v, effective, e.normal_spread, v_reg) * (e.area * share);
     w.force += f;
     w.torque += r.cross(f);
     ++w.active_elements;

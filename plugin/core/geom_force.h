@@ -55,8 +55,14 @@ bool LeadingShare(const SurfaceElement& e, const Eigen::Matrix3d& rotation,
 
 // Net wrench on a geom below a horizontal free surface at height surface_height. Allocates
 // nothing. The caller skips geoms wholly above the surface (bounding radius) before calling.
+//
+// strain_velocity (m/s) is added to every element's velocity for the direction of motion, the
+// leading test and the onset factor (the grains' elastic strain at rest, see the plugin's static
+// support); regularization_speed replaces the law's own when > 0.
 Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& motion,
-                 double surface_height, const ForceLaw& law);
+                 double surface_height, const ForceLaw& law,
+                 const Eigen::Vector3d& strain_velocity = Eigen::Vector3d::Zero(),
+                 double regularization_speed = 0);
 
 }  // namespace terradyn
 

@@ -111,25 +111,12 @@ Eigen::Vector3d Rft3dGenericAlpha(const Eigen::Vector3d& n, const Eigen::Vector3
 
 Rft3dLaw::Rft3dLaw(double xi_n, double surface_friction, double regularization_speed,
                    DynamicTerm dynamic)
-    : xi_n_(xi_n), mu_s_(surface_friction), v_reg_(regularization_speed), dynamic_(dynamic) {}
+    : ForceLaw(regularization_speed, dynamic), xi_n_(xi_n), mu_s_(surface_friction) {}
 
-Eigen::Vector3d Rft3dLaw::Traction(const Eigen::Vector3d& n, const Eigen::Vector3d& v, double depth,
-                                   double) const {
-  const double speed2 = v.squaredNorm();
-  if (!(speed2 > 0)) return Eigen::Vector3d::Zero();
-  const double speed = std::sqrt(speed2);
-  const Eigen::Vector3d u = v / speed;
-  const double un = n.dot(u);
-  if (!(un > 0)) return Eigen::Vector3d::Zero();
-  const Eigen::Vector3d alpha = Rft3dGenericAlpha(n, u);
-  const Eigen::Vector3d t_unit = ResistivePart(alpha, n, u, mu_s_);
-  const double ratio = speed / v_reg_;
-  Eigen::Vector3d t = (xi_n_ * depth * (ratio < 20 ? std::tanh(ratio) : 1.0)) * t_unit;
-  if (dynamic_.lambda > 0) {
-    const double vn = un * speed;
-    t -= dynamic_.lambda * dynamic_.density * vn * vn * n;
-  }
-  return t;
+Eigen::Vector3d Rft3dLaw::QuasiStatic(const Eigen::Vector3d& n, const Eigen::Vector3d& u,
+                                      double depth, double) const {
+  if (!(n.dot(u) > 0)) return Eigen::Vector3d::Zero();
+  return (xi_n_ * depth) * ResistivePart(Rft3dGenericAlpha(n, u), n, u, mu_s_);
 }
 
 }  // namespace terradyn

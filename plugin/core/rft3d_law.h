@@ -42,12 +42,11 @@ class Rft3dLaw : public ForceLaw {
   // xi_n in N/m^3, surface_friction mu_s >= 0.
   Rft3dLaw(double xi_n, double surface_friction, double regularization_speed, DynamicTerm dynamic);
 
-  Eigen::Vector3d Traction(const Eigen::Vector3d& normal, const Eigen::Vector3d& velocity,
-                           double depth, double normal_spread = 0) const override;
+  Eigen::Vector3d QuasiStatic(const Eigen::Vector3d& normal, const Eigen::Vector3d& direction,
+                              double depth, double normal_spread) const override;
 
  private:
-  double xi_n_, mu_s_, v_reg_;
-  DynamicTerm dynamic_;
+  double xi_n_, mu_s_;
 };
 
 }  // namespace terradyn

@@ -83,14 +83,10 @@ double TreersSidewaysWeightFast(double v) { return Lookup(Tables().sideways, v);
 
 RftLaw::RftLaw(const RftCoefficients& coefficients, double regularization_speed,
                DynamicTerm dynamic)
-    : c_(coefficients), v_reg_(regularization_speed), dynamic_(dynamic) {}
+    : ForceLaw(regularization_speed, dynamic), c_(coefficients) {}
 
-Eigen::Vector3d RftLaw::Traction(const Eigen::Vector3d& n, const Eigen::Vector3d& v, double depth,
-                                 double) const {
-  const double speed2 = v.squaredNorm();
-  if (!(speed2 > 0)) return Eigen::Vector3d::Zero();
-  const double speed = std::sqrt(speed2);
-  const Eigen::Vector3d u = v / speed;
+Eigen::Vector3d RftLaw::QuasiStatic(const Eigen::Vector3d& n, const Eigen::Vector3d& u,
+                                    double depth, double) const {
   const double un = n.dot(u);
   if (!(un > 0)) return Eigen::Vector3d::Zero();
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
@@ -124,13 +120,7 @@ Eigen::Vector3d RftLaw::Traction(const Eigen::Vector3d& n, const Eigen::Vector3d
     const double alpha_s = c_.c01 + c_.c11 + c_.cm11;
     t -= TreersSidewaysWeightFast(ws) * alpha_s * (us > 0 ? side : Eigen::Vector3d(-side));
   }
-  const double ratio = speed / v_reg_;
-  t *= depth * (ratio < 20 ? std::tanh(ratio) : 1.0);
-  if (dynamic_.lambda > 0) {
-    const double vn = un * speed;
-    t -= dynamic_.lambda * dynamic_.density * vn * vn * n;
-  }
-  return t;
+  return t * depth;
 }
 
 }  // namespace terradyn

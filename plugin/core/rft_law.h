@@ -43,24 +43,15 @@ double TreersSidewaysWeight(double v);
 double TreersInPlaneWeightFast(double v);
 double TreersSidewaysWeightFast(double v);
 
-// The dynamic (macro-inertial) term of Agarwal, Karsai, Goldman & Kamrin, Sci. Adv. 7:eabe0631
-// (2021): -n lambda rho (n.v)^2 on a leading element; off when lambda = 0.
-struct DynamicTerm {
-  double lambda = 0;   // dimensionless, O(1)
-  double density = 0;  // bulk density of the medium, kg/m^3
-};
-
 class RftLaw : public ForceLaw {
  public:
   RftLaw(const RftCoefficients& coefficients, double regularization_speed, DynamicTerm dynamic);
 
-  Eigen::Vector3d Traction(const Eigen::Vector3d& normal, const Eigen::Vector3d& velocity,
-                           double depth, double normal_spread = 0) const override;
+  Eigen::Vector3d QuasiStatic(const Eigen::Vector3d& normal, const Eigen::Vector3d& direction,
+                              double depth, double normal_spread) const override;
 
  private:
   RftCoefficients c_;
-  double v_reg_;
-  DynamicTerm dynamic_;
 };
 
 }  // namespace terradyn

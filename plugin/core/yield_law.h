@@ -30,14 +30,13 @@ class YieldLaw : public ForceLaw {
   // regularization_speed > 0 (m/s); the plugin validates it (a value <= 0 would break t.v <= 0).
   YieldLaw(const YieldCoefficients& coefficients, double regularization_speed);
 
-  Eigen::Vector3d Traction(const Eigen::Vector3d& normal, const Eigen::Vector3d& velocity,
-                           double depth, double normal_spread = 0) const override;
+  Eigen::Vector3d QuasiStatic(const Eigen::Vector3d& normal, const Eigen::Vector3d& direction,
+                              double depth, double normal_spread) const override;
 
   const YieldCoefficients& coefficients() const { return c_; }
 
  private:
   YieldCoefficients c_;
-  double v_reg_;
 };
 
 }  // namespace terradyn

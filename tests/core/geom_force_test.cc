@@ -120,9 +120,10 @@ Vector3d RandomVector(std::mt19937* rng, double scale) {
 // break the ForceLaw contract (trailing element, depth not positive).
 class DepthPressure : public ForceLaw {
  public:
-  Vector3d Traction(const Vector3d& normal, const Vector3d& velocity, double depth,
-                    double /*normal_spread*/) const override {
-    if (!(normal.dot(velocity) > 0) || !(depth > 0)) ++violations_;
+  DepthPressure() : ForceLaw(1e-9) {}  // onset factor tanh(|v| / 1e-9) = 1 at test speeds
+  Vector3d QuasiStatic(const Vector3d& normal, const Vector3d& direction, double depth,
+                       double /*normal_spread*/) const override {
+    if (!(normal.dot(direction) > 0) || !(depth > 0)) ++violations_;
     return -depth * normal;
   }
   mutable int violations_ = 0;
