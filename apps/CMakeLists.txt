@@ -6,11 +6,11 @@ target_include_directories(terradyn_app PUBLIC ${PROJECT_SOURCE_DIR})
 # Fig. 1C: penetration force vs depth and alpha_p vs phi.
 add_executable(terradyn_penetration penetration/penetration.cc)
 terradyn_embed(terradyn_penetration kPenetrationScene ${PROJECT_SOURCE_DIR}/scenes/penetration.xml)
-target_link_libraries(terradyn_penetration PRIVATE terradyn terradyn_app)
+target_link_libraries(terradyn_penetration PRIVATE terradyn terradyn_app terradyn_render)
 
 # Fig. 4: drag-induced lift on a cylinder and a half-cylinder, plate stress vs tangent angle.
 add_executable(terradyn_lift lift/lift.cc)
-target_link_libraries(terradyn_lift PRIVATE terradyn terradyn_app)
+target_link_libraries(terradyn_lift PRIVATE terradyn terradyn_app terradyn_render)
 
 # Force and torque on one geom from the command line.
 add_executable(terradyn_force force/force.cc)
@@ -21,7 +21,7 @@ add_executable(terradyn_convergence convergence/convergence.cc)
 target_link_libraries(terradyn_convergence PRIVATE terradyn_app)
 
 # Apps with their own folder and CMakeLists (robots, rendering).
-foreach(app_dir sandbot render)
+foreach(app_dir sandbot render urdf)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app_dir}/CMakeLists.txt)
     add_subdirectory(${app_dir})
   endif()

@@ -4,9 +4,18 @@
 
      The bed: the plane "bed" marks the free surface (z = 0). It is visual only (contype 0,
      conaffinity 0) so that the plate feels the granular force and not a rigid contact; a rigid floor
-     lies 30 cm below, deeper than the plate ever goes. -->
+     lies 30 cm below, deeper than the plate ever goes.
+
+     What it looks like (rendering only; the plugin's medium fills all of z < 0): a bin of grains
+     cut open along the plate's mid-plane y = 0, so that a camera in front sees the plate's front
+     half and the force arrows under it. The plane "bed" itself is drawn fully transparent. -->
 <mujoco model="penetration">
   <compiler angle="degree"/>
+  <!-- The free camera (mjv_defaultFreeCamera, `--camera free`) looks at the plate from the front. -->
+  <statistic center="0 0 -0.03" extent="0.12"/>
+  <visual>
+    <global azimuth="65" elevation="-25" offwidth="1280" offheight="720"/>
+  </visual>
   <!-- implicitfast integrates the stiff velocity servo implicitly; the plugin's forces are
        integrated explicitly under every integrator. -->
   <option timestep="0.001" integrator="implicitfast"/>
@@ -23,22 +32,27 @@
   </extension>
 
   <asset>
-    <texture name="grains" type="2d" builtin="flat" rgb1="0.62 0.56 0.45" rgb2="0.45 0.40 0.32"
-             mark="random" random="0.25" markrgb="0.35 0.3 0.25" width="512" height="512"/>
-    <material name="grains" texture="grains" texrepeat="8 8"/>
+    <!-- Poppy-seed-sized speckle: one texel is 0.4 mm (16 repeats of 160 texels per metre). -->
+    <texture name="grains" type="2d" builtin="flat" rgb1="0.66 0.58 0.46" rgb2="0.66 0.58 0.46"
+             mark="random" random="0.45" markrgb="0.50 0.43 0.33" width="160" height="160"/>
+    <material name="grains" texture="grains" texrepeat="16 16" texuniform="true"/>
   </asset>
 
   <worldbody>
     <light pos="0 0 1" dir="0 0 -1"/>
-    <geom name="bed" type="plane" size="0.3 0.3 0.01" material="grains" contype="0"
+    <light pos="0.2 -1 0.3" dir="-0.2 1 -0.3" diffuse="0.5 0.5 0.5" castshadow="false"/>
+    <geom name="bed" type="plane" size="0.3 0.3 0.01" rgba="1 1 1 0" contype="0"
           conaffinity="0"/>
+    <!-- The grains behind the cut (visual only). -->
+    <geom name="bin" type="box" pos="0 0.15 -0.075" size="0.3 0.15 0.075" material="grains"
+          contype="0" conaffinity="0"/>
     <geom name="floor" type="box" pos="0 0 -0.31" size="0.3 0.3 0.01" rgba="0.3 0.3 0.3 1"/>
     <!-- Plate: 5 cm x 5 cm, 3 mm thick (assumed: the seed paper does not give the plate size).
          Its bottom face starts 5 mm above the surface. -->
     <body name="plate" pos="0 0 0.0065">
       <plugin instance="bed"/>
       <joint name="plate_z" type="slide" axis="0 0 1"/>
-      <geom name="plate" type="box" size="0.025 0.025 0.0015" mass="0.1" rgba="0.2 0.4 0.8 1"/>
+      <geom name="plate" type="box" size="0.025 0.025 0.0015" mass="0.1" rgba="0.15 0.45 1 1"/>
     </body>
   </worldbody>
 

@@ -7,8 +7,15 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 ./build/bin/terradyn_penetration --out results/penetration
 .venv/bin/python scripts/plot_penetration.py results/penetration --docs docs/figures
+./build/bin/terradyn_penetration --phi 0.6 --sweep 0.6 --still results/render/penetration.png \
+  --window 6.5 --out results/render
+ffmpeg -v error -y -i results/render/penetration.png -q:v 3 docs/figures/penetration_render.jpg
 ./build/bin/terradyn_lift --out results/lift
 .venv/bin/python scripts/plot_lift.py results/lift --docs docs/figures
 ./build/bin/terradyn_convergence --out results/convergence
 .venv/bin/python scripts/plot_convergence.py results/convergence --docs docs/figures
+./build/bin/terradyn_sandbot --sweep --resume no --out results/sandbot
+./build/bin/terradyn_sandbot --sensitivity --out results/sandbot
+./build/bin/terradyn_sandbot --demo --out results/sandbot
+.venv/bin/python scripts/plot_sandbot.py results/sandbot --docs docs/figures
 .venv/bin/python scripts/write_results.py results docs/results.md

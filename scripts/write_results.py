@@ -154,6 +154,217 @@ def convergence_section(results):
     return lines
 
 
+def sandbot_section(results):
+    """Fig. 2B: SandBot speed vs omega per phi (terradyn_sandbot --sweep, --sensitivity, --demo)."""
+    import math
+    folder = results / "sandbot"
+    table = [r for r in rows(folder / "speed_vs_omega.csv") if r["finite"]]
+    phis = sorted({r["phi"] for r in table})
+    omegas = sorted({r["omega_rad_s"] for r in table})
+    v = {(r["phi"], r["omega_rad_s"]): r["speed_m_s"] for r in table}
+    row_of = {(r["phi"], r["omega_rad_s"]): r for r in table}
+    # The sweep's settings, written beside the table by terradyn_sandbot.
+    setting = {"stance_sweep": "1", "duty": "0.5", "offset": "0", "startup": "3", "periods": "5",
+               "timestep": "0", "config": ""}
+    settings_path = folder / "speed_vs_omega.settings"
+    if settings_path.exists():
+        for line in settings_path.read_text().splitlines():
+            key, _, value = line.partition(" ")
+            setting[key] = value.strip()
+    config = dict(kv.split("=", 1) for kv in setting["config"].split() if "=" in kv)
+    dt_ms = float(setting["timestep"]) * 1e3 if float(setting["timestep"]) > 0 else 1.0
+    theta_s, duty = float(setting["stance_sweep"]), float(setting["duty"])
+    halves = max(abs(r["speed_first_half_m_s"] - r["speed_second_half_m_s"]) / r["speed_m_s"]
+                 for r in table)
+    spread = max(r["speed_std_m_s"] / r["speed_m_s"] for r in table)
+
+    def near(values, x):
+        return min(values, key=lambda a: abs(a - x))
+
+    lines = [
+        "",
+        "## Fig. 2B: SandBot speed against limb frequency",
+        "",
+        "SandBot (`models/sandbot.xml`: 2.3 kg, 30 cm chassis, six c-legs of radius 3.5 cm,",
+        "2 cm wide and 3 mm thick, each an arc of 12 thin boxes; every dimension beyond length,",
+        "mass, six c-legs and the tripod gait is an assumption, listed in the model's header) on",
+        "poppy seeds (`scenes/sandbot.xml`: model `rft`, medium `poppy_seeds`, legs and chassis",
+        "tagged, time step",
+        f"{dt_ms:g} ms, `implicitfast`"
+        + (f"; plugin keys overridden: {setting['config']}" if config else "")
+        + "). Both tripods follow a Buehler clock",
+        f"(stance sweep θ_s = {theta_s:g} rad centred {float(setting['offset']):g} rad from the "
+        f"vertical, duty {duty:g}, tripods half a period apart; assumed) through position servos",
+        "(kp = 20 N m/rad, kv = 0.5 N m s/rad, velocity feed-forward). Speed: chassis travel",
+        "along +x",
+        f"over {setting['periods']} clock periods after {setting['startup']} periods of start-up, "
+        "read at whole periods (interpolated between",
+        "steps) and divided by the time (`terradyn_sandbot --sweep`). The start-up is over by",
+        f"then: the two halves of the window differ by at most {100 * halves:.1f}% of the speed,",
+        f"and the per-period speeds spread by at most {100 * spread:.1f}% (standard deviation).",
+        "",
+        "![SandBot speed vs omega](figures/sandbot_speed.png)",
+        "",
+        "Speed (cm/s):",
+        "",
+        "| φ \\ ω (rad/s) | " + " | ".join(f"{w:g}" for w in omegas) + " |",
+        "|---|" + "---|" * len(omegas),
+    ]
+    for phi in phis:
+        cells = [f"{100 * v[(phi, w)]:.1f}" if (phi, w) in v else "–" for w in omegas]
+        lines.append(f"| {phi:.3f} | " + " | ".join(cells) + " |")
+
+    # The claims of the seed paper's Fig. 2B, each with our number.
+    rising = [w for w in omegas
+              if all((p, w) in v for p in phis)
+              and all(v[(b, w)] > v[(a, w)] for a, b in zip(phis, phis[1:]))]
+    w16 = near(omegas, 16)
+    p600, p633 = near(phis, 0.600), near(phis, 0.633)
+    lo, hi = phis[0], phis[-1]
+    ratio = v[(p633, w16)] / v[(p600, w16)]
+    exps = {}
+    for phi in phis:
+        pts = [(math.log(w), math.log(v[(phi, w)])) for w in omegas
+               if (phi, w) in v and v[(phi, w)] > 0]
+        if len(pts) > 1:
+            mx = sum(x for x, _ in pts) / len(pts)
+            my = sum(y for _, y in pts) / len(pts)
+            exps[phi] = (sum((x - mx) * (y - my) for x, y in pts) /
+                         sum((x - mx) ** 2 for x, _ in pts))
+    stride = {(phi, w): 2 * math.pi * v[(phi, w)] / w for (phi, w) in v}
+    slowest = min(v, key=v.get)
+    fastest = max(v, key=v.get)
+    high_w = [w for w in omegas if w >= 16]
+    collapse = min(v[(lo, w)] for w in high_w) if high_w else float("nan")
+    top = v[fastest]
+    exp_max = max(exps.values()) if exps else float("nan")
+    settings = (f"`{config.get('model', 'rft')}`, `poppy_seeds`, {dt_ms:g} ms, "
+                f"θ_s {theta_s:g} rad, duty {duty:g}")
+    sub = ("match" if exp_max < 0.8 else f"match (weak: a ≥ 0.8)" if exp_max < 1 else "miss")
+    lines += [
+        "",
+        "| the paper's claim | our number | match | model and settings |",
+        "|---|---|---|---|",
+        f"| speed rises with φ at fixed ω | strictly rising over all {len(phis)} φ at "
+        f"{len(rising)} of {len(omegas)} ω; at ω = {w16:g}: {100 * v[(lo, w16)]:.1f} cm/s "
+        f"(φ = {lo:.3f}) → {100 * v[(hi, w16)]:.1f} cm/s (φ = {hi:.3f}) | "
+        f"{'match' if len(rising) == len(omegas) else 'partial' if rising else 'miss'} | "
+        f"{settings} |",
+        f"| about 10× faster at φ = 0.633 than at 0.600, ω = 16 rad/s | "
+        f"{100 * v[(p633, w16)]:.1f} / {100 * v[(p600, w16)]:.1f} cm/s = ×{ratio:.2f} | "
+        f"{'match' if 5 <= ratio <= 20 else 'miss'} | {settings} |",
+        f"| sublinear rise with ω while walking | v ∝ ω^a with a = "
+        f"{min(exps.values()):.2f}–{exp_max:.2f} over ω = {omegas[0]:g}–{omegas[-1]:g}; stride per "
+        f"cycle {100 * stride[(p600, omegas[0])]:.1f} → {100 * stride[(p600, omegas[-1])]:.1f} cm "
+        f"at φ = {p600:.3f} | "
+        f"{sub} | {settings} |",
+        f"| collapse to ~1 cm/s (swimming) at high ω and/or low φ | slowest at φ = {lo:.3f}, "
+        f"ω ≥ 16: {100 * collapse:.1f} cm/s; slowest anywhere {100 * v[slowest]:.1f} cm/s "
+        f"(φ = {slowest[0]:.3f}, ω = {slowest[1]:g}) | "
+        f"{'match' if collapse < 0.03 else 'miss: plain RFT cannot collapse'} | {settings} |",
+        f"| top speed about 30 cm/s | {100 * top:.1f} cm/s (φ = {fastest[0]:.3f}, "
+        f"ω = {fastest[1]:g}) | {'match' if 0.2 <= top <= 0.4 else 'miss'} | {settings} |",
+    ]
+
+    trace_path = folder / "speed_trace.csv"
+    if trace_path.exists():
+        trace = rows(trace_path)
+        parts = []
+        for phi in sorted({r["phi"] for r in trace}):
+            s = [100 * r["vx_m_s"] for r in trace if r["phi"] == phi]
+            parts.append(f"φ = {phi:.3f}: {min(s):.1f}–{max(s):.1f} cm/s")
+        w = trace[0]["omega_rad_s"]
+        lines += [
+            "",
+            f"Inset (speed over two periods at ω = {w:g} rad/s): " + "; ".join(parts) + ". The",
+            "speed peaks twice a period, once per tripod step, and never comes near a stop.",
+        ]
+
+    r_lo, r_hi = row_of[(lo, w16)], row_of[(hi, w16)]
+    effect = [v[(hi, w)] / v[(lo, w)] for w in omegas if (hi, w) in v and (lo, w) in v]
+    geometric = 2 * 2 * 2 * 0.035 * math.sin(theta_s / 2)
+    lines += [
+        "",
+        "What this shows. With plain RFT the grains behave as a rate-independent, memory-free",
+        "solid that yields: a leg in stance penetrates until it carries its share of the weight",
+        f"(deepest leg point {100 * r_lo['leg_depth_max_m']:.1f} cm at φ = {lo:.3f}, "
+        f"{100 * r_hi['leg_depth_max_m']:.1f} cm at {hi:.3f}, ω = {w16:g}; chassis centre",
+        f"{100 * r_lo['height_mean_m']:.1f} and {100 * r_hi['height_mean_m']:.1f} cm above the "
+        "surface) and then turns in the grains, levering the body forward. The body advances close",
+        "to the",
+        "geometric stride of the clock: two steps of 2 · 2R sin(θ_s/2) = "
+        f"{100 * geometric:.1f} cm per cycle for R = 3.5 cm,",
+        f"θ_s = {theta_s:g} rad; measured {100 * min(stride.values()):.1f}–"
+        f"{100 * max(stride.values()):.1f} cm (legs entering the grains in their fast phase add",
+        "thrust, which is why a shorter duty is faster below; slip takes some away). Looser seeds",
+        "give a little less: legs sink deeper and the chassis rides lower and drags more (with the",
+        "chassis untagged the φ effect halves, below). Hence speeds only "
+        f"×{min(effect):.2f}–×{max(effect):.2f} higher at φ = {hi:.3f} than at {lo:.3f} "
+        "instead of an order of",
+        "magnitude, and a speed nearly proportional to ω: above the regularization speed nothing",
+        "in the law depends on speed, so what sublinearity there is comes from the robot's own",
+        "dynamics (inertia, servo lag), not from the medium. The paper's",
+        "collapse is rotary walking turning into swimming when legs re-enter grains disturbed by",
+        "the previous step; without a memory of disturbance (a later issue) the model cannot",
+        "produce it, and the top speed is not capped by it. Nothing was tuned to match: leg size,",
+        "chassis, hip layout, servo gains and the clock were chosen before the sweep, as",
+        "RHex-class guesses, and are listed as assumptions.",
+    ]
+
+    sens_path = folder / "sensitivity.csv"
+    if sens_path.exists():
+        with open(sens_path, newline="") as f:
+            sens = list(csv.DictReader(f))
+        sp = sorted({float(r["phi"]) for r in sens})
+        sw = float(sens[0]["omega_rad_s"])
+        get = {(r["variant"], float(r["phi"])): float(r["speed_m_s"]) for r in sens}
+        names = list(dict.fromkeys(r["variant"] for r in sens))
+        what = {r["variant"]: r["description"] for r in sens}
+        lines += [
+            "",
+            f"### One assumption or setting changed at a time (ω = {sw:g} rad/s)",
+            "",
+            "`terradyn_sandbot --sensitivity`: the robot and scene above with one change each.",
+            "",
+            "![SandBot sensitivity](figures/sandbot_sensitivity.png)",
+            "",
+            "| variant | what changes | " + " | ".join(f"v at φ = {p:.3f} (cm/s)" for p in sp) +
+            " | ratio |",
+            "|---|---|" + "---|" * len(sp) + "---|",
+        ]
+        ratios = []
+        for n in names:
+            vals = [get.get((n, p), float("nan")) for p in sp]
+            ratios.append(vals[-1] / vals[0])
+            lines.append(f"| `{n}` | {what[n]} | " + " | ".join(f"{100 * x:.1f}" for x in vals) +
+                         f" | ×{vals[-1] / vals[0]:.2f} |")
+        lines += [
+            "",
+            f"Over every variant the ratio stays between ×{min(ratios):.2f} and "
+            f"×{max(ratios):.2f}:",
+            "the missing 10× is not an artefact of one assumption about the robot, of the force",
+            "model (`yield`, `rft3d`), of the dynamic term, of the time step or of the",
+            "regularization speed (the legs always move faster than it, so its value does not",
+            "show in the speed). The clock's duty and stance sweep set the stride and so the speed",
+            "at any φ; a shorter duty (more time in the fast phase) is faster, as the paper found",
+            "when it tuned the clock for grains.",
+        ]
+
+    demo_path = folder / "demo.csv"
+    if demo_path.exists():
+        demo = rows(demo_path)
+        if len(demo) == 2:
+            a, b = demo
+            lines += [
+                "",
+                f"`terradyn_sandbot --demo` (ω = {a['omega_rad_s']:g} rad/s): "
+                f"{100 * a['speed_m_s']:.1f} cm/s at φ = {a['phi']:.2f}, "
+                f"{100 * b['speed_m_s']:.1f} cm/s at φ = {b['phi']:.2f}, "
+                f"ratio ×{b['speed_m_s'] / a['speed_m_s']:.2f}.",
+            ]
+    return lines
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
@@ -170,6 +381,8 @@ def main():
         text += lift_section(results)
     if (results / "convergence" / "convergence.csv").exists():
         text += convergence_section(results)
+    if (results / "sandbot" / "speed_vs_omega.csv").exists():
+        text += sandbot_section(results)
     out.write_text("\n".join(text) + "\n")
     print(f"Wrote {out}")
 

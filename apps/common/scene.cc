@@ -17,10 +17,11 @@ std::string GranularScene(const SceneParts& parts) {
   }
   if (!has_surface) x << "  <config key=\"surface\" value=\"bed\"/>\n";
   x << "</instance></plugin></extension>\n";
+  if (!parts.visual.empty()) x << "<visual>" << parts.visual << "</visual>\n";
   if (!parts.assets.empty()) x << "<asset>" << parts.assets << "</asset>\n";
   x << "<worldbody>\n  <light pos=\"0 0 1\" dir=\"0 0 -1\"/>\n"
-    << "  <geom name=\"bed\" type=\"plane\" size=\"1 1 0.01\" rgba=\"0.62 0.56 0.45 1\" "
-       "contype=\"0\" conaffinity=\"0\"/>\n"
+    << "  <geom name=\"bed\" type=\"plane\" size=\"1 1 0.01\" rgba=\"" << parts.bed_rgba
+    << "\" contype=\"0\" conaffinity=\"0\"/>\n"
     << parts.worldbody << "\n</worldbody>\n";
   if (!parts.actuators.empty()) x << "<actuator>" << parts.actuators << "</actuator>\n";
   x << "</mujoco>\n";

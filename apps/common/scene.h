@@ -15,6 +15,9 @@ using Config = std::vector<std::pair<std::string, std::string>>;
 struct SceneParts {
   Config config;  // plugin config keys; "surface" defaults to the bed plane
   std::string option = "<option timestep=\"0.001\" integrator=\"implicitfast\"/>";
+  // The bed plane's colour (alpha 0: not drawn, e.g. for a cut-away view of the grains).
+  std::string bed_rgba = "0.62 0.56 0.45 1";
+  std::string visual;     // inside <visual> (camera angles, offscreen size for rendering)
   std::string assets;     // inside <asset>
   std::string worldbody;  // inside <worldbody>, after the bed plane
   std::string actuators;  // inside <actuator>

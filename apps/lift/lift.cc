@@ -20,6 +20,7 @@
 
 #include "apps/common/app.h"
 #include "apps/common/scene.h"
+#include "apps/render/renderer.h"
 #include "plugin/granular/granular.h"
 
 namespace terradyn {
@@ -46,16 +47,19 @@ app::Config BaseConfig(const app::Options& opt, const std::string& model) {
 
 // Drags the body "intruder" (slide joint x, velocity servo) and averages the granular force after
 // the first fifth of the run.
-Drag DragIntruder(const std::string& xml, const std::string& label, double speed, double distance) {
-  mjModel* m = app::LoadModelFromText(xml, label);
+Drag DragIntruder(const std::string& xml, const std::string& label, double speed, double distance,
+                  render::Recorder* recorder) {
+  mjModel* m = app::LoadModelFromText(recorder->options().ApplyDrawToggles(xml), label);
   mjData* d = mj_makeData(m);
   const Granular* bed = Granular::FromData(m, d, app::FindPluginInstance(m, kGranularPluginName));
   d->ctrl[0] = speed;
+  recorder->BeginRun(m, label);
   const long steps = std::lround(distance / speed / m->opt.timestep);
   Drag mean;
   long n = 0;
   for (long i = 0; i < steps; ++i) {
     mj_step(m, d);
+    recorder->MaybeCapture(m, d);
     if (i < steps / 5) continue;
     const Eigen::Vector3d f = bed->NetForce();
     mean.drag += -f.x();
@@ -64,30 +68,46 @@ Drag DragIntruder(const std::string& xml, const std::string& label, double speed
   }
   mean.drag /= static_cast<double>(n);
   mean.lift /= static_cast<double>(n);
+  recorder->EndRun();
   mj_deleteData(d);
   mj_deleteModel(m);
   return mean;
 }
 
+// `geom` is a "<geom .../>" element; it is coloured for rendering.
 std::string Slider(const std::string& pos, const std::string& geom) {
   return "<body name=\"intruder\" pos=\"" + pos + "\"><plugin instance=\"bed\"/>" +
-         "<joint name=\"x\" type=\"slide\" axis=\"1 0 0\"/>" + geom + "</body>";
+         "<joint name=\"x\" type=\"slide\" axis=\"1 0 0\"/>" + "<geom rgba=\"0.15 0.45 1 1\"" +
+         geom.substr(std::string("<geom").size()) + "</body>";
 }
+
+// Rendering (--video, --still, ...): the tracking camera looks along the intruder's axis (+y) at
+// a bin of grains cut open at y = 0 (visual only; the medium fills z < 0), lit from the front.
+constexpr char kVisual[] = "<global azimuth=\"90\" elevation=\"-20\"/>";
+constexpr char kNoBed[] = "0.62 0.56 0.45 0";
+constexpr char kBin[] =
+    "<geom name=\"bin\" type=\"box\" pos=\"0 0.5 -0.25\" size=\"1 0.5 0.25\" "
+    "rgba=\"0.62 0.56 0.45 1\" contype=\"0\" conaffinity=\"0\"/>"
+    "<light pos=\"0 -1 0.3\" dir=\"0 1 -0.3\" diffuse=\"0.5 0.5 0.5\"/>";
 
 constexpr char kServo[] = "<velocity joint=\"x\" kv=\"100000\"/>";
 
 int Main(int argc, char** argv) {
-  app::Options opt("terradyn_lift",
-                   {{"medium", {"glass_beads_3mm", "medium preset (Ding 2011: ~3 mm glass)"}},
-                    {"phi", {"", "volume fraction, for phi-dependent media"}},
-                    {"models", {"yield,rft,rft3d", "force models to compare"}},
-                    {"depth", {"0.05", "depth of the cylinder axis (half-cylinder: flat face), m"}},
-                    {"radius", {"0.015", "cylinder radius, m (assumed)"}},
-                    {"length", {"0.1", "cylinder length along y, m (assumed)"}},
-                    {"speed", {"0.1", "drag speed, m/s"}},
-                    {"distance", {"0.1", "drag distance, m"}},
-                    {"out", {"results/lift", "output folder"}}},
-                   argc, argv);
+  app::Options opt(
+      "terradyn_lift",
+      render::WithRenderOptions(
+          {{"medium", {"glass_beads_3mm", "medium preset (Ding 2011: ~3 mm glass)"}},
+           {"phi", {"", "volume fraction, for phi-dependent media"}},
+           {"models", {"yield,rft,rft3d", "force models to compare"}},
+           {"depth", {"0.05", "depth of the cylinder axis (half-cylinder: flat face), m"}},
+           {"radius", {"0.015", "cylinder radius, m (assumed)"}},
+           {"length", {"0.1", "cylinder length along y, m (assumed)"}},
+           {"speed", {"0.1", "drag speed, m/s"}},
+           {"distance", {"0.1", "drag distance, m"}},
+           {"out", {"results/lift", "output folder"}}},
+          "track:intruder"),
+      argc, argv);
+  render::Recorder recorder(render::FromAppOptions(opt), app::Die);
   const double depth = opt.Positive("depth"), r = opt.Positive("radius"),
                len = opt.Positive("length"), speed = opt.Positive("speed"),
                distance = opt.Positive("distance");
@@ -115,18 +135,22 @@ int Main(int argc, char** argv) {
       app::SceneParts parts;
       parts.config = BaseConfig(opt, model);
       parts.actuators = kServo;
+      parts.visual = kVisual;
+      parts.worldbody = kBin;
+      parts.bed_rgba = kNoBed;
       const char* name = shape == 0 ? "cylinder" : "half-cylinder";
       if (shape == 0) {
-        parts.worldbody =
+        parts.worldbody +=
             Slider("0 0 " + Str(-depth), "<geom type=\"cylinder\" size=\"" + Str(r) + " " +
                                              Str(len / 2) + "\" euler=\"90 0 0\" mass=\"1\"/>");
       } else {
         parts.assets = app::HalfCylinderMesh("half", r, len, 48);
-        parts.worldbody = Slider("0 0 " + Str(-depth + app::HalfCylinderCentroidHeight(r)),
-                                 "<geom type=\"mesh\" mesh=\"half\" mass=\"1\"/>");
+        parts.worldbody += Slider("0 0 " + Str(-depth + app::HalfCylinderCentroidHeight(r)),
+                                  "<geom type=\"mesh\" mesh=\"half\" mass=\"1\"/>");
       }
-      const Drag f = DragIntruder(app::GranularScene(parts),
-                                  std::string(name) + " with model " + model, speed, distance);
+      const Drag f =
+          DragIntruder(app::GranularScene(parts), std::string(name) + " with model " + model, speed,
+                       distance, &recorder);
       std::printf("  %-14s %-7s %-10.4f %-+10.4f %+.3f\n", name, model.c_str(), f.drag, f.lift,
                   f.lift / f.drag);
       lift_csv << name << ',' << model << ',' << f.drag << ',' << f.lift << ',' << f.lift / f.drag
@@ -152,14 +176,17 @@ int Main(int argc, char** argv) {
       parts.config = BaseConfig(opt, model);
       parts.config.push_back({"element_size", "0.002"});
       parts.actuators = kServo;
+      parts.visual = kVisual;
+      parts.worldbody = kBin;
+      parts.bed_rgba = kNoBed;
       // Local z (the plate's thin axis) turned to the leading normal (sin a, 0, cos a).
-      parts.worldbody =
+      parts.worldbody +=
           Slider("0 0 " + Str(-depth), "<geom type=\"box\" size=\"" + Str(chord / 2) + " " +
                                            Str(width / 2) + " " + Str(thickness / 2) +
                                            "\" euler=\"0 " + Str(a_deg) + " 0\" mass=\"1\"/>");
       const Drag f = DragIntruder(app::GranularScene(parts),
                                   "plate at " + std::to_string(a_deg) + " deg with model " + model,
-                                  speed, 0.02);
+                                  speed, 0.02, &recorder);
       // Force on the plate (x, z) = (-drag, lift); normal n = (sin a, cos a), tangent
       // t = (cos a, -sin a) (towards the motion at a = 0).
       const double fx = -f.drag, fz = f.lift, area = chord * width;
@@ -173,6 +200,7 @@ int Main(int argc, char** argv) {
     std::printf("  %-7s %-8.4f %-8.4f %-10.4f %-8.4f %-8.4f %-8.4f\n", model.c_str(), sigma_at[0],
                 sigma_at[1], sigma_at[2], tau_at[0], tau_at[1], tau_at[2]);
   }
+  recorder.Finish();
   std::printf("\nWrote %s/lift.csv and %s/plate_stress.csv\n", out.c_str(), out.c_str());
   return 0;
 }

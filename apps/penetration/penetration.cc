@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "apps/common/app.h"
+#include "apps/render/renderer.h"
 #include "plugin/core/medium.h"
 #include "plugin/granular/granular.h"
 
@@ -35,13 +36,15 @@ struct Run {
   double r2 = 0;       // of the fit through the origin
 };
 
-Run Penetrate(const std::string& scene, double phi, double speed, double max_depth) {
+Run Penetrate(const std::string& scene, double phi, double speed, double max_depth,
+              render::Recorder* recorder) {
   Run run;
   run.phi = phi;
   char label[64];
   std::snprintf(label, sizeof(label), "the penetration scene at phi = %g", phi);
-  mjModel* m =
-      app::LoadModelFromText(app::SetPluginConfig(scene, "phi", std::to_string(phi)), label);
+  mjModel* m = app::LoadModelFromText(
+      recorder->options().ApplyDrawToggles(app::SetPluginConfig(scene, "phi", std::to_string(phi))),
+      label);
   mjData* d = mj_makeData(m);
   const int instance = app::FindPluginInstance(m, kGranularPluginName);
   const int plate = mj_name2id(m, mjOBJ_GEOM, "plate");
@@ -53,9 +56,13 @@ Run Penetrate(const std::string& scene, double phi, double speed, double max_dep
   const double area = 4 * m->geom_size[3 * plate] * m->geom_size[3 * plate + 1];
 
   d->ctrl[0] = -speed;
+  char run_label[32];
+  std::snprintf(run_label, sizeof(run_label), "phi = %.3g", phi);
+  recorder->BeginRun(m, run_label);
   const int record_every = std::max(1, static_cast<int>(std::lround(1e-3 / m->opt.timestep)));
   for (long step = 0;; ++step) {
     mj_step(m, d);
+    recorder->MaybeCapture(m, d);
     const double depth = bed->surface_height() - (d->geom_xpos[3 * plate + 2] - half_thickness);
     if (step % record_every == 0 && depth > 0) run.samples.push_back({depth, bed->NetForce().z()});
     if (depth >= max_depth) break;
@@ -81,20 +88,24 @@ Run Penetrate(const std::string& scene, double phi, double speed, double max_dep
   const double ss_tot = ff - fsum * fsum / n;
   run.alpha_p = k / area;
   run.r2 = 1 - ss_res / ss_tot;
+  recorder->EndRun();
   mj_deleteData(d);
   mj_deleteModel(m);
   return run;
 }
 
 int Main(int argc, char** argv) {
-  app::Options opt("terradyn_penetration",
-                   {{"phi", {"0.58,0.63", "volume fractions of the force-vs-depth curves"}},
-                    {"sweep", {"0.58,0.59,0.60,0.61,0.62,0.63,0.64", "phi values of the inset"}},
-                    {"depth", {"0.08", "final depth of the plate's bottom face, m"}},
-                    {"speed", {"0.01", "penetration speed, m/s"}},
-                    {"scene", {"", "MJCF scene (default: the embedded scenes/penetration.xml)"}},
-                    {"out", {"results/penetration", "output folder"}}},
-                   argc, argv);
+  app::Options opt(
+      "terradyn_penetration",
+      render::WithRenderOptions(
+          {{"phi", {"0.58,0.63", "volume fractions of the force-vs-depth curves"}},
+           {"sweep", {"0.58,0.59,0.60,0.61,0.62,0.63,0.64", "phi values of the inset"}},
+           {"depth", {"0.08", "final depth of the plate's bottom face, m"}},
+           {"speed", {"0.01", "penetration speed, m/s"}},
+           {"scene", {"", "MJCF scene (default: the embedded scenes/penetration.xml)"}},
+           {"out", {"results/penetration", "output folder"}}}),
+      argc, argv);
+  render::Recorder recorder(render::FromAppOptions(opt), app::Die);
   const std::string scene =
       opt.Text("scene").empty() ? std::string(kPenetrationScene) : app::ReadFile(opt.Text("scene"));
   const double speed = opt.Positive("speed"), depth = opt.Positive("depth");
@@ -109,10 +120,12 @@ int Main(int argc, char** argv) {
   std::fflush(stdout);
   std::vector<Run> runs;
   for (double phi : all) {
-    runs.push_back(Penetrate(scene, phi, speed, depth));
+    runs.push_back(Penetrate(scene, phi, speed, depth, &recorder));
     std::printf("  phi = %.3f done (%zu samples)\n", phi, runs.back().samples.size());
     std::fflush(stdout);
   }
+
+  recorder.Finish();
 
   std::ofstream curve_csv(out + "/force_vs_depth.csv");
   curve_csv.precision(10);

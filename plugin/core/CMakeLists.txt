@@ -6,6 +6,7 @@ add_library(terradyn_core STATIC
   surface_elements.cc
   rft3d_law.cc
   rft_law.cc
+  static_support.cc
   yield_law.cc)
 target_include_directories(terradyn_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(terradyn_core PUBLIC Eigen3::Eigen)

@@ -61,13 +61,15 @@ bool LeadingShare(const SurfaceElement& e, const Eigen::Matrix3d& rotation,
 
 Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& motion,
                  double surface_height, const ForceLaw& law, const Eigen::Vector3d& strain_velocity,
-                 double regularization_speed) {
+                 double regularization_speed, Eigen::Vector3d* element_forces) {
   const double v_reg = regularization_speed > 0 ? regularization_speed : law.regularization_speed();
   Wrench w;
   const Eigen::Matrix3d& R = motion.rotation;
   const Eigen::Vector3d up = R.row(2).transpose();  // world z in the geom frame
   const double surface_depth = surface_height - motion.position.z();
-  for (const SurfaceElement& e : elements) {
+  for (size_t i = 0; i < elements.size(); ++i) {
+    const SurfaceElement& e = elements[i];
+    if (element_forces) element_forces[i].setZero();
     // Depth first: most elements of a partly buried geom are culled by two dot products.
     const double depth = surface_depth - up.dot(e.center);
     const double hu = up.dot(e.half_u), hv = up.dot(e.half_v);
@@ -93,6 +95,7 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
     }
     const Eigen::Vector3d f =
         law.Traction(n, m, v, effective, e.normal_spread, v_reg) * (e.area * share);
+    if (element_forces) element_forces[i] = f;
     w.force += f;
     w.torque += r.cross(f);
     ++w.active_elements;

@@ -59,10 +59,13 @@ bool LeadingShare(const SurfaceElement& e, const Eigen::Matrix3d& rotation,
 // strain_velocity (m/s) is added to every element's velocity for the direction of motion, the
 // leading test and the onset factor (the grains' elastic strain at rest, see the plugin's static
 // support); regularization_speed replaces the law's own when > 0.
+//
+// element_forces, when not null, holds elements.size() entries and receives each element's force
+// (N, world frame; zero unless the element is submerged and leading), for drawing.
 Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& motion,
                  double surface_height, const ForceLaw& law,
                  const Eigen::Vector3d& strain_velocity = Eigen::Vector3d::Zero(),
-                 double regularization_speed = 0);
+                 double regularization_speed = 0, Eigen::Vector3d* element_forces = nullptr);
 
 }  // namespace terradyn
 

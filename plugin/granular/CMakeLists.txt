@@ -3,7 +3,8 @@ add_library(terradyn SHARED
   config.cc
   force_model.cc
   granular.cc
-  register.cc)
+  register.cc
+  visualize.cc)
 target_link_libraries(terradyn PUBLIC terradyn_core terradyn::mujoco)
 target_include_directories(terradyn PUBLIC ${PROJECT_SOURCE_DIR})
 # Catch unresolved symbols at link time rather than at dlopen.

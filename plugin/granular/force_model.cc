@@ -85,9 +85,16 @@ bool ReadDynamic(ConfigReader* r, const MediumPreset& preset, DynamicTerm* dynam
 }  // namespace
 
 const std::vector<const char*>& CommonKeys() {
-  static const std::vector<const char*> keys = {
-      "model", "medium", "phi",          "surface",
-      "geoms", "bodies", "element_size", "regularization_speed"};
+  static const std::vector<const char*> keys = {"model",
+                                                "medium",
+                                                "phi",
+                                                "surface",
+                                                "geoms",
+                                                "bodies",
+                                                "element_size",
+                                                "regularization_speed",
+                                                "static_support",
+                                                "yield_displacement"};
   return keys;
 }
 

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <utility>
 
+#include "plugin/core/static_support.h"
 #include "plugin/granular/config.h"
 #include "plugin/granular/force_model.h"
 
@@ -22,6 +23,7 @@ const std::vector<const char*>& AllKeys() {
   static const std::vector<const char*> keys = [] {
     std::vector<const char*> all = CommonKeys();
     all.insert(all.end(), ModelKeys().begin(), ModelKeys().end());
+    all.insert(all.end(), DrawKeys().begin(), DrawKeys().end());
     return all;
   }();
   return keys;
@@ -142,7 +144,9 @@ bool ReadSurface(const mjModel* m, ConfigReader* r, double* height, int* plane) 
 
 // Collects the tagged geoms: geoms of bodies that reference the instance, of bodies in
 // `bodies`, and geoms in `geoms`.
-bool ReadTags(const mjModel* m, int instance, ConfigReader* r, std::set<int>* geoms) {
+// With strict = false (for nstate, which runs before init validates), unknown names are skipped.
+bool ReadTags(const mjModel* m, int instance, ConfigReader* r, std::set<int>* geoms,
+              bool strict = true) {
   const auto add_body = [&](int b) {
     for (int i = 0; i < m->body_geomnum[b]; ++i) geoms->insert(m->body_geomadr[b] + i);
   };
@@ -151,11 +155,13 @@ bool ReadTags(const mjModel* m, int instance, ConfigReader* r, std::set<int>* ge
   }
   for (const std::string& name : SplitNames(r->Text("bodies"))) {
     const int b = mj_name2id(m, mjOBJ_BODY, name.c_str());
+    if (b < 0 && !strict) continue;
     if (b < 0) return r->Fail("bodies", name, "names of bodies of the model", "not a body");
     add_body(b);
   }
   for (const std::string& name : SplitNames(r->Text("geoms"))) {
     const int g = mj_name2id(m, mjOBJ_GEOM, name.c_str());
+    if (g < 0 && !strict) continue;
     if (g < 0) return r->Fail("geoms", name, "names of geoms of the model", "not a geom");
     geoms->insert(g);
   }
@@ -166,7 +172,25 @@ bool ReadTags(const mjModel* m, int instance, ConfigReader* r, std::set<int>* ge
   return true;
 }
 
+// Whether static support is on: only when the key says "true" (Create validates the value).
+bool StaticSupportOn(const ConfigReader& r) { return r.Text("static_support") == "true"; }
+
+// Number of distinct bodies among the tagged geoms.
+int CountTaggedBodies(const mjModel* m, int instance) {
+  ConfigReader r(m, instance, kGranularPluginName);
+  std::set<int> geoms, bodies;
+  ReadTags(m, instance, &r, &geoms, /*strict=*/false);
+  for (int g : geoms) bodies.insert(m->geom_bodyid[g]);
+  return static_cast<int>(bodies.size());
+}
+
 }  // namespace
+
+int Granular::StateSize(const mjModel* m, int instance) {
+  ConfigReader r(m, instance, kGranularPluginName);
+  if (!StaticSupportOn(r)) return 0;
+  return StaticSupport::kStatePerBody * CountTaggedBodies(m, instance);
+}
 
 std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int instance) {
   (void)d;
@@ -188,11 +212,29 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
                 "a speed > 0 in m/s", &v_reg)) {
     return fail();
   }
+  const std::string support = r.Text("static_support");
+  if (!support.empty() && support != "true" && support != "false") {
+    r.Fail("static_support", support, "true or false", "not a boolean");
+    return fail();
+  }
+  double yield_displacement;
+  if (!r.Number("yield_displacement", kDefaultYieldDisplacement, 0, kInf, true, "a length > 0 in m",
+                &yield_displacement)) {
+    return fail();
+  }
+  if (StaticSupportOn(r)) {
+    g->support_ = std::make_unique<StaticSupport>(v_reg, yield_displacement);
+  } else if (r.Has("yield_displacement")) {
+    r.Fail("yield_displacement", r.Text("yield_displacement"),
+           "yield_displacement only with static_support true", "not used");
+    return fail();
+  }
   g->law_ = ReadForceModel(&r, v_reg, &g->model_);
   if (!g->law_ ||
       !r.Number("element_size", kDefaultElementSize, 0, kInf, true, "a length > 0 in m",
                 &element_size) ||
-      !ReadSurface(m, &r, &g->surface_height_, &plane) || !ReadTags(m, instance, &r, &tagged)) {
+      !ReadSurface(m, &r, &g->surface_height_, &plane) || !ReadTags(m, instance, &r, &tagged) ||
+      !ReadDrawConfig(&r, &g->draw_)) {
     return fail();
   }
 
@@ -237,15 +279,85 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
              "too fine (at " + GeomLabel(m, geom) + ")");
       return fail();
     }
-    TaggedGeom tg{geom, body, {}, {}};
+    if (g->bodies_.empty() || g->bodies_.back() != body) g->bodies_.push_back(body);
+    TaggedGeom tg{geom, body, static_cast<int>(g->bodies_.size()) - 1, {}, {}, {}};
     std::string error;
     if (!Discretize(spec, element_size, &tg.elements, &error)) {
       r.FailMessage(GeomLabel(m, geom) + ": " + error);
       return fail();
     }
+    if (g->draw_.forces) tg.element_forces.assign(tg.elements.size(), Eigen::Vector3d::Zero());
     g->geoms_.push_back(std::move(tg));
   }
+  g->state_adr_ = m->plugin_stateadr[instance];
+  if (g->support_ && m->plugin_statenum[instance] !=
+                         StaticSupport::kStatePerBody * static_cast<int>(g->bodies_.size())) {
+    r.FailMessage("internal error: plugin state size " +
+                  std::to_string(m->plugin_statenum[instance]) + " does not match " +
+                  std::to_string(g->bodies_.size()) + " tagged bodies");
+    return fail();
+  }
+  g->jacobian_.assign(6 * static_cast<size_t>(m->nv), 0);
+  g->solved_.assign(6 * static_cast<size_t>(m->nv), 0);
+  // Reach of each tagged body: the farthest tagged geom's extent from the body's centre of mass.
+  for (int body : g->bodies_) {
+    double reach = 0;
+    for (const TaggedGeom& tg : g->geoms_) {
+      if (tg.body != body) continue;
+      const Eigen::Map<const Eigen::Vector3d> pos(m->geom_pos + 3 * tg.geom);
+      const Eigen::Map<const Eigen::Vector3d> com(m->body_ipos + 3 * body);
+      reach = std::max(reach, (pos - com).norm() + m->geom_rbound[tg.geom]);
+    }
+    g->reach_.push_back(reach);
+  }
   return g;
+}
+
+void Granular::Reset(const mjModel* m, mjtNum* plugin_state, int instance) const {
+  if (!support_) return;
+  mjtNum* state = plugin_state + m->plugin_stateadr[instance];
+  for (size_t b = 0; b < bodies_.size(); ++b) {
+    support_->Reset(state + StaticSupport::kStatePerBody * b);
+  }
+}
+
+void Granular::Advance(const mjModel* m, mjData* d) {
+  if (!support_) return;
+  size_t i = 0;
+  for (size_t slot = 0; slot < bodies_.size(); ++slot) {
+    const int body = bodies_[slot];
+    double force = 0;
+    bool submerged = false;
+    for (; i < geoms_.size() && geoms_[i].body_slot == static_cast<int>(slot); ++i) {
+      force += geoms_[i].wrench.force.norm();
+      submerged = submerged || geoms_[i].wrench.active_elements > 0;
+    }
+    // Centre-of-mass velocity at the new qvel, and the effective mass the grains push against:
+    // a force F on the body's farthest element accelerates it by about F (|J_p M^-1 J_p'| +
+    // R^2 |J_r M^-1 J_r'|), J_p, J_r the translational and rotational Jacobians at the centre of
+    // mass (of the step's kinematics, with the joints' constraints) and R the reach.
+    const int nv = static_cast<int>(m->nv);
+    mj_jacBodyCom(m, d, jacobian_.data(), jacobian_.data() + 3 * nv, body);
+    mj_solveM(m, d, solved_.data(), jacobian_.data(), 6);
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    double translation = 0, rotation = 0;
+    for (int k = 0; k < 3; ++k) {
+      double tk = 0, rk = 0;
+      for (int j = 0; j < nv; ++j) {
+        v[k] += jacobian_[static_cast<size_t>(k * nv + j)] * d->qvel[j];
+        tk += jacobian_[static_cast<size_t>(k * nv + j)] * solved_[static_cast<size_t>(k * nv + j)];
+        rk += jacobian_[static_cast<size_t>((3 + k) * nv + j)] *
+              solved_[static_cast<size_t>((3 + k) * nv + j)];
+      }
+      translation = std::max(translation, tk);
+      rotation = std::max(rotation, rk);
+    }
+    const double turning = translation + reach_[slot] * reach_[slot] * rotation;
+    const double mass = translation > 0 ? 1 / translation : 0;
+    const double turning_mass = turning > 0 ? 1 / turning : 0;
+    support_->Advance(d->plugin_state + state_adr_ + StaticSupport::kStatePerBody * slot, v, force,
+                      mass, turning_mass, m->opt.timestep, submerged);
+  }
 }
 
 void Granular::Compute(const mjModel* m, mjData* d) {
@@ -282,7 +394,14 @@ void Granular::Compute(const mjModel* m, mjData* d) {
         for (TaggedGeom& other : geoms_) other.wrench = Wrench();
         return;
       }
-      tg.wrench = GeomForce(tg.elements, motion, h, *law_);
+      Eigen::Vector3d strain_velocity = Eigen::Vector3d::Zero();
+      double onset_speed = 0;  // 0: the law's own
+      if (support_) {
+        support_->Read(d->plugin_state + state_adr_ + StaticSupport::kStatePerBody * tg.body_slot,
+                       &strain_velocity, &onset_speed);
+      }
+      tg.wrench = GeomForce(tg.elements, motion, h, *law_, strain_velocity, onset_speed,
+                            tg.element_forces.empty() ? nullptr : tg.element_forces.data());
       if (tg.wrench.active_elements == 0) continue;
       any = true;
       force += tg.wrench.force;
@@ -318,7 +437,7 @@ void Granular::RegisterPlugin() {
   plugin.capabilityflags |= mjPLUGIN_PASSIVE;
   plugin.nattribute = static_cast<int>(AllKeys().size());
   plugin.attributes = AllKeys().data();
-  plugin.nstate = +[](const mjModel*, int) { return 0; };
+  plugin.nstate = +[](const mjModel* m, int instance) { return Granular::StateSize(m, instance); };
   plugin.init = +[](const mjModel* m, mjData* d, int instance) {
     std::unique_ptr<Granular> g = Granular::Create(m, d, instance);
     if (!g) return -1;
@@ -329,11 +448,23 @@ void Granular::RegisterPlugin() {
     delete reinterpret_cast<Granular*>(d->plugin_data[instance]);
     d->plugin_data[instance] = 0;
   };
-  plugin.reset = +[](const mjModel*, mjtNum*, void*, int) {};
+  plugin.reset = +[](const mjModel* m, mjtNum* plugin_state, void* plugin_data, int instance) {
+    auto* g = reinterpret_cast<Granular*>(plugin_data);
+    if (g) g->Reset(m, plugin_state, instance);
+  };
+  plugin.advance = +[](const mjModel* m, mjData* d, int instance) {
+    auto* g = reinterpret_cast<Granular*>(d->plugin_data[instance]);
+    if (g) g->Advance(m, d);
+  };
   plugin.compute = +[](const mjModel* m, mjData* d, int instance, int) {
     auto* g = reinterpret_cast<Granular*>(d->plugin_data[instance]);
     if (g) g->Compute(m, d);
   };
+  plugin.visualize =
+      +[](const mjModel* m, mjData* d, const mjvOption* opt, mjvScene* scn, int instance) {
+        auto* g = reinterpret_cast<Granular*>(d->plugin_data[instance]);
+        if (g) g->Visualize(m, d, opt, scn, instance);
+      };
   mjp_registerPlugin(&plugin);
 }
 

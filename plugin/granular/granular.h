@@ -16,7 +16,9 @@
 
 #include "plugin/core/force_law.h"
 #include "plugin/core/geom_force.h"
+#include "plugin/core/static_support.h"
 #include "plugin/core/surface_elements.h"
+#include "plugin/granular/visualize.h"
 
 namespace terradyn {
 
@@ -25,6 +27,7 @@ inline constexpr char kGranularPluginName[] = "terradyn.granular";
 // Defaults of the config keys (justified in plugin/granular/README.md and docs/).
 inline constexpr double kDefaultElementSize = 0.005;         // m
 inline constexpr double kDefaultRegularizationSpeed = 1e-3;  // m/s
+inline constexpr double kDefaultYieldDisplacement = 1e-4;    // m
 // Refuse scenes that would cut more elements than this (memory and load time), total.
 inline constexpr long long kMaxElements = 4000000;
 
@@ -33,8 +36,12 @@ class Granular {
   struct TaggedGeom {
     int geom;
     int body;
+    int body_slot;  // index of `body` among the tagged bodies (its static-support state)
     std::vector<SurfaceElement> elements;
     Wrench wrench;  // output of the last Compute (force at the geom centre), for apps and drawing
+    // Output of the last Compute per element (N, world frame), for drawing; allocated at init
+    // only when draw_forces is true, empty otherwise.
+    std::vector<Eigen::Vector3d> element_forces;
   };
 
   // Validates the config and builds the instance. On bad input raises mju_error with one message
@@ -43,6 +50,19 @@ class Granular {
 
   // Adds the granular forces to d->qfrc_passive. Depends only on the state in d.
   void Compute(const mjModel* m, mjData* d);
+
+  // Once per step, after integration: advances the static-support strain in plugin_state.
+  void Advance(const mjModel* m, mjData* d);
+
+  // Writes the initial plugin state (unstrained grains).
+  void Reset(const mjModel* m, mjtNum* plugin_state, int instance) const;
+
+  // mjtNums of plugin state the instance needs (static support: 5 per tagged body).
+  static int StateSize(const mjModel* m, int instance);
+
+  // Adds this instance's drawing to scn (mjpPlugin.visualize; see visualize.h). Not const: it
+  // counts the geoms that did not fit.
+  void Visualize(const mjModel* m, mjData* d, const mjvOption* opt, mjvScene* scn, int instance);
 
   // Registers terradyn.granular with MuJoCo (called from the library constructor).
   static void RegisterPlugin();
@@ -57,6 +77,9 @@ class Granular {
   // Sum of the last forces over all tagged geoms (N, world frame).
   Eigen::Vector3d NetForce() const;
   long long element_count() const;
+  const DrawConfig& draw() const { return draw_; }
+  // Geoms the drawing could not add because the scene was full (scn->maxgeom), in all frames.
+  long long dropped_geoms() const { return dropped_geoms_; }
 
  private:
   Granular() = default;
@@ -65,8 +88,16 @@ class Granular {
   std::string model_;
   std::unique_ptr<ForceLaw> law_;
   double surface_height_ = 0;
-  std::vector<TaggedGeom> geoms_;  // grouped by body
+  std::vector<TaggedGeom> geoms_;           // grouped by body
+  std::vector<int> bodies_;                 // the tagged bodies, in the order of geoms_
+  std::vector<double> reach_;               // per tagged body, for static support (m)
+  std::unique_ptr<StaticSupport> support_;  // null when static_support is false
+  int state_adr_ = 0;
+  std::vector<mjtNum> jacobian_, solved_;  // 6 x nv each, for Advance
   bool warned_nonfinite_ = false;
+  DrawConfig draw_;
+  long long dropped_geoms_ = 0;
+  bool warned_full_ = false;
 };
 
 }  // namespace terradyn

@@ -1,0 +1,58 @@
+<!-- SandBot on a bed of poppy seeds (seed paper Fig. 2B; Li et al., PNAS 106:3029 (2009)). The
+     robot is models/sandbot.xml, included; terradyn_sandbot embeds both files, drives the hips with
+     two Buehler clocks and overrides phi per run.
+
+     The bed: the plane "bed" marks the free surface (z = 0). It is visual only (contype 0,
+     conaffinity 0): the robot feels granular forces, not a rigid contact. A rigid floor lies 20 cm
+     below the surface, deeper than a leg reaches (legs dig 5-6 cm), to catch a robot only if the
+     model were broken.
+
+     Granular forces: model rft (Li 2013's plate coefficients, with Treers 2021's 3D extension):
+     the c-legs are thin curved plates, what those coefficients were fitted to. Tagged: the six legs
+     and the chassis. The chassis is tagged because the legs sink 5-6 cm and the chassis centre
+     rides only 1-2 cm above the surface, so its belly meets the grains (on loose seeds it is
+     submerged by up to 8 mm); untagged, it would pass through the grains unresisted (with it
+     untagged the chassis centre sinks 5 mm below the surface at phi 0.58). rft on a closed box is
+     the known face-by-face use outside its fit (plugin README), acceptable for belly drag.
+
+     Time step 1 ms, chosen by testing (docs/results.md; terradyn_sandbot's sensitivity mode): no
+     NaN or explosion up to 25 ms, but the speed is within 1% of the 0.25 ms value only up to 1 ms
+     (2 ms: 2%, 4 ms: 5%, 8 ms: 16% at omega = 28 rad/s; from 16 ms on it turns and digs in
+     deeper).
+     regularization_speed: the plugin's default, 1 mm/s, written out. The legs move at 0.1-3 m/s,
+     so 0.1, 1 and 10 mm/s give the same walking speed to 0.1%. Standing still on its six legs, the
+     robot shows no chatter at 1 ms (its vertical velocity does not change sign over a second); it
+     creeps down by under 0.1 mm/s after a few seconds, the regularised law's creep at rest. -->
+<mujoco model="sandbot on poppy seeds">
+  <include file="../models/sandbot.xml"/>
+  <option timestep="0.001"/>
+
+  <extension>
+    <plugin plugin="terradyn.granular">
+      <instance name="bed">
+        <config key="model" value="rft"/>
+        <config key="medium" value="poppy_seeds"/>
+        <config key="phi" value="0.60"/>
+        <config key="surface" value="bed"/>
+        <config key="bodies" value="L1 L2 L3 R1 R2 R3 sandbot"/>
+        <!-- The plugin's default, set here so that the scene keeps it (see the header). -->
+        <config key="regularization_speed" value="0.001"/>
+      </instance>
+    </plugin>
+  </extension>
+
+  <asset>
+    <texture name="grains" type="2d" builtin="flat" rgb1="0.62 0.56 0.45" rgb2="0.45 0.40 0.32"
+             mark="random" random="0.25" markrgb="0.35 0.3 0.25" width="512" height="512"/>
+    <material name="grains" texture="grains" texrepeat="40 10"/>
+  </asset>
+
+  <worldbody>
+    <light pos="0 0 2" dir="0 0 -1"/>
+    <geom name="bed" type="plane" pos="0.5 0 0" size="2 0.5 0.01" material="grains" contype="0"
+          conaffinity="0"/>
+    <!-- Rigid floor (contype 1 / conaffinity 2: touched by the robot's geoms only). -->
+    <geom name="floor" type="box" pos="0.5 0 -0.21" size="2 0.5 0.01" rgba="0.3 0.3 0.3 1"
+          contype="1" conaffinity="2"/>
+  </worldbody>
+</mujoco>

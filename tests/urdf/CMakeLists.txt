@@ -1,0 +1,11 @@
+# terradyn_urdf: the app converts the URDFs in models/urdf/; the written scenes are loaded with
+# mj_loadPluginLibrary($TERRADYN_PLUGIN) + mj_loadXML (the test does not link libterradyn).
+add_executable(urdf_test urdf_test.cc)
+target_link_libraries(urdf_test PRIVATE terradyn_urdf_lib GTest::gtest_main)
+add_dependencies(urdf_test terradyn terradyn_urdf)
+target_compile_definitions(urdf_test PRIVATE
+  TERRADYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TERRADYN_URDF_APP="$<TARGET_FILE:terradyn_urdf>"
+  TERRADYN_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
+gtest_discover_tests(urdf_test TEST_PREFIX urdf.
+  PROPERTIES ENVIRONMENT "TERRADYN_PLUGIN=$<TARGET_FILE:terradyn>")
