@@ -280,11 +280,18 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
       return fail();
     }
     if (g->bodies_.empty() || g->bodies_.back() != body) g->bodies_.push_back(body);
-    TaggedGeom tg{geom, body, static_cast<int>(g->bodies_.size()) - 1, {}, {}, {}};
+    TaggedGeom tg{geom, body, static_cast<int>(g->bodies_.size()) - 1, {}, {}, {}, {}};
     std::string error;
     if (!Discretize(spec, element_size, &tg.elements, &error)) {
       r.FailMessage(GeomLabel(m, geom) + ": " + error);
       return fail();
+    }
+    for (const SurfaceElement& e : tg.elements) {
+      // Parallelogram corners and triangle vertices lie within |c| + |u| + |v| (triangles: the
+      // vertices are c - u - 2v/3, c + u - 2v/3, c + 4v/3, inside c +- u +- 4v/3).
+      const double v_reach = e.triangle ? 4.0 / 3.0 : 1.0;
+      tg.extent = tg.extent.cwiseMax(e.center.cwiseAbs() + e.half_u.cwiseAbs() +
+                                     v_reach * e.half_v.cwiseAbs());
     }
     if (g->draw_.forces) tg.element_forces.assign(tg.elements.size(), Eigen::Vector3d::Zero());
     g->geoms_.push_back(std::move(tg));
@@ -375,9 +382,14 @@ void Granular::Compute(const mjModel* m, mjData* d) {
       const int g = tg.geom;
       GeomMotion motion;
       motion.position = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g);
-      // Wholly above the surface: a bound check and nothing else.
+      // Wholly above the surface: a bound check and nothing else (the bounding sphere, then the
+      // elements' box in the geom frame turned into the world: tight for boxes and plates).
       if (motion.position.z() - m->geom_rbound[g] >= h) continue;
-      motion.rotation = Eigen::Map<const RowMatrix>(d->geom_xmat + 9 * g);
+      const mjtNum* xmat = d->geom_xmat + 9 * g;
+      const double reach = std::abs(xmat[6]) * tg.extent.x() + std::abs(xmat[7]) * tg.extent.y() +
+                           std::abs(xmat[8]) * tg.extent.z();
+      if (motion.position.z() - reach >= h) continue;
+      motion.rotation = Eigen::Map<const RowMatrix>(xmat);
       mjtNum vel[6];  // [angular, linear] at the geom centre, world frame
       mj_objectVelocity(m, d, mjOBJ_GEOM, g, vel, 0);
       motion.angular_velocity = Eigen::Map<const Eigen::Vector3d>(vel);

@@ -38,6 +38,9 @@ class Granular {
     int body;
     int body_slot;  // index of `body` among the tagged bodies (its static-support state)
     std::vector<SurfaceElement> elements;
+    // Half-extents, in the geom frame, of the box around the geom centre that holds every element
+    // point: the lowest element lies no deeper than |R_z| . extent below the centre.
+    Eigen::Vector3d extent = Eigen::Vector3d::Zero();
     Wrench wrench;  // output of the last Compute (force at the geom centre), for apps and drawing
     // Output of the last Compute per element (N, world frame), for drawing; allocated at init
     // only when draw_forces is true, empty otherwise.
