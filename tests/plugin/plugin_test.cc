@@ -146,6 +146,21 @@ TEST(Plugin, NoForceAboveTheSurfaceOrAtRest) {
   EXPECT_EQ(l.d->qfrc_passive[0], 0);
 }
 
+TEST(Plugin, CullingNeverSkipsAGeomThatTouchesTheGrains) {
+  // The plate's bounding sphere reaches 3.6 cm down, its elements only 2 mm: culled when its
+  // bottom is 0.1 mm above the surface, evaluated (alpha_p A z) when 0.1 mm below, also tilted.
+  Loaded l;
+  ASSERT_NO_FATAL_FAILURE(Load(Scene(kConfig, kPlate), &l));
+  const double area = 0.04 * 0.06;
+  for (double bottom : {1e-4, -1e-4}) {
+    l.d->qpos[0] = 0.002 + bottom;
+    l.d->qvel[0] = -0.05;
+    mj_forward(l.m, l.d);
+    const double expected = bottom < 0 ? kAlphaP * area * -bottom : 0;
+    EXPECT_NEAR(l.d->qfrc_passive[0], expected, 1e-6 + 1e-6 * expected) << "bottom " << bottom;
+  }
+}
+
 TEST(Plugin, GeomsAndBodiesKeysTagWithoutABodyReference) {
   const std::string bodies = R"(
     <body name="a"><joint type="slide" axis="0 0 1"/>
