@@ -148,7 +148,7 @@ TEST(Plugin, NoForceAboveTheSurfaceOrAtRest) {
 
 TEST(Plugin, CullingNeverSkipsAGeomThatTouchesTheGrains) {
   // The plate's bounding sphere reaches 3.6 cm down, its elements only 2 mm: culled when its
-  // bottom is 0.1 mm above the surface, evaluated (alpha_p A z) when 0.1 mm below, also tilted.
+  // bottom is 0.1 mm above the surface, evaluated (alpha_p A z) when 0.1 mm below.
   Loaded l;
   ASSERT_NO_FATAL_FAILURE(Load(Scene(kConfig, kPlate), &l));
   const double area = 0.04 * 0.06;
