@@ -19,6 +19,11 @@
      NaN or explosion up to 25 ms, but the speed is within 1% of the 0.25 ms value only up to 1 ms
      (2 ms: 2%, 4 ms: 5%, 8 ms: 16% at omega = 28 rad/s; from 16 ms on it turns and digs in
      deeper).
+
+     Rendering (visual only, no effect on the physics): the bed plane is translucent, so that the
+     legs below the surface and the plugin's force arrows on them show through it, over the floor
+     coloured as deeper grains; the free and tracking cameras look from ahead and to the left.
+
      regularization_speed: the plugin's default, 1 mm/s, written out. The legs move at 0.1-3 m/s,
      so 0.1, 1 and 10 mm/s give the same walking speed to 0.1%. Standing still on its six legs, the
      robot shows no chatter at 1 ms (its vertical velocity does not change sign over a second); it
@@ -26,6 +31,13 @@
 <mujoco model="sandbot on poppy seeds">
   <include file="../models/sandbot.xml"/>
   <option timestep="0.001"/>
+
+  <visual>
+    <!-- 8 slices per arrow: the ~1000 force arrows cost a third of the default 28's frame time
+         on a CPU renderer (SandBot has no round geoms). -->
+    <quality numslices="8"/>
+    <global azimuth="135" elevation="-22" offwidth="1280" offheight="720"/>
+  </visual>
 
   <extension>
     <plugin plugin="terradyn.granular">
@@ -37,6 +49,10 @@
         <config key="bodies" value="L1 L2 L3 R1 R2 R3 sandbot"/>
         <!-- The plugin's default, set here so that the scene keeps it (see the header). -->
         <config key="regularization_speed" value="0.001"/>
+        <!-- Drawing: leg stresses are about 1e3 N/m^2, up to 1e4 (5 cm deep): arrows 1 cm long at
+             1e3, purple from 3e3 on. -->
+        <config key="draw_stress_max" value="3e3"/>
+        <config key="draw_arrow_length" value="0.03"/>
       </instance>
     </plugin>
   </extension>
@@ -44,15 +60,17 @@
   <asset>
     <texture name="grains" type="2d" builtin="flat" rgb1="0.62 0.56 0.45" rgb2="0.45 0.40 0.32"
              mark="random" random="0.25" markrgb="0.35 0.3 0.25" width="512" height="512"/>
-    <material name="grains" texture="grains" texrepeat="40 10"/>
+    <material name="grains" texture="grains" texrepeat="40 30" rgba="1 1 1 0.5"/>
+    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.75 0.8 0.88" rgb2="0.35 0.4 0.5"
+             width="512" height="512"/>
   </asset>
 
   <worldbody>
     <light pos="0 0 2" dir="0 0 -1"/>
-    <geom name="bed" type="plane" pos="0.5 0 0" size="2 0.5 0.01" material="grains" contype="0"
+    <geom name="bed" type="plane" pos="0.5 0 0" size="2 1.5 0.01" material="grains" contype="0"
           conaffinity="0"/>
     <!-- Rigid floor (contype 1 / conaffinity 2: touched by the robot's geoms only). -->
-    <geom name="floor" type="box" pos="0.5 0 -0.21" size="2 0.5 0.01" rgba="0.3 0.3 0.3 1"
+    <geom name="floor" type="box" pos="0.5 0 -0.21" size="2 1.5 0.01" rgba="0.36 0.31 0.24 1"
           contype="1" conaffinity="2"/>
   </worldbody>
 </mujoco>

@@ -7,4 +7,4 @@ find_package(Threads REQUIRED)
 target_link_libraries(terradyn_sandbot_lib PUBLIC terradyn_app terradyn Threads::Threads)
 
 add_executable(terradyn_sandbot sandbot.cc)
-target_link_libraries(terradyn_sandbot PRIVATE terradyn_sandbot_lib)
+target_link_libraries(terradyn_sandbot PRIVATE terradyn_sandbot_lib terradyn_render)

@@ -7,6 +7,8 @@
 //                  for phi 0.600 and 0.633 (speed_trace.csv, the Fig. 2B inset).
 //   --sensitivity  the same robot with one assumption or setting changed at a time
 //                  (sensitivity.csv).
+// The render options (--video, --frames, --still, ...; see apps/render/renderer.h) record the
+// demo's walks one after the other, each labelled; the camera tracks the chassis by default.
 // Speed: chassis displacement along +x over `--periods` clock periods after `--startup` periods
 // of start-up, divided by the time. scripts/plot_sandbot.py draws the CSV files.
 
@@ -25,6 +27,7 @@
 #include <vector>
 
 #include "apps/common/app.h"
+#include "apps/render/renderer.h"
 #include "apps/sandbot/sandbot_sweep.h"
 #include "apps/sandbot/sandbot_walk.h"
 
@@ -85,6 +88,7 @@ struct Setup {
   double timestep = 0;  // 0: the scene's
   int threads = 1;
   std::string out;
+  render::Recorder* recorder = nullptr;  // records the demo's walks when rendering is asked for
 };
 
 mjModel* Compile(const Setup& setup, double phi, const app::Config& extra) {
@@ -154,7 +158,24 @@ int Demo(const Setup& s, std::vector<double> phis, const std::vector<double>& om
   std::printf("terradyn_sandbot --demo: SandBot (2.3 kg, 30 cm, six c-legs) on poppy seeds\n");
   Describe(s, jobs[0].model, omega);
   std::fflush(stdout);
-  const std::vector<WalkResult> r = sandbot::RunWalks(jobs, s.threads);
+  std::vector<WalkResult> r;
+  render::Recorder* recorder = s.recorder;
+  if (recorder && recorder->enabled()) {
+    // Rendering: the walks one after the other in this thread (the same results as in parallel).
+    for (size_t i = 0; i < jobs.size(); ++i) {
+      char label[64];
+      std::snprintf(label, sizeof(label), "phi = %.3g (%s packed), omega = %g rad/s", phis[i],
+                    i == 0 ? "loosely" : "closely", omega);
+      recorder->BeginRun(jobs[i].model, label);
+      r.push_back(
+          sandbot::Walk(jobs[i].model, jobs[i].settings,
+                        [recorder](const mjModel* m, mjData* d) { recorder->MaybeCapture(m, d); }));
+      recorder->EndRun();
+    }
+    recorder->Finish();
+  } else {
+    r = sandbot::RunWalks(jobs, s.threads);
+  }
   app::MakeFolder(s.out);
   std::vector<std::pair<SweepKey, std::string>> rows;
   bool finite = true;
@@ -501,35 +522,43 @@ int Main(int argc, char** argv) {
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   app::Options opt(
       "terradyn_sandbot",
-      {{"phi",
-        {"",
-         "volume fractions; when not given, demo: 0.58,0.63; sweep: 0.580,0.590,0.600,0.611,"
-         "0.616,0.622,0.633; sensitivity: 0.600,0.633"}},
-       {"omega",
-        {"", "clock frequencies, rad/s; when not given, demo, sensitivity: 16; sweep: 4,6,...,28"}},
-       {"stance_sweep", {"1.0", "clock: angle swept slowly in stance, rad"}},
-       {"duty", {"0.5", "clock: fraction of the period in stance"}},
-       {"offset", {"0", "clock: centre of the stance sweep, rad from straight down"}},
-       {"startup", {"3", "clock periods of start-up, not measured"}},
-       {"periods", {"5", "clock periods over which the speed is measured"}},
-       {"trace_phi", {"0.600,0.633", "sweep: phi of the speed traces (Fig. 2B inset)"}},
-       {"trace_omega", {"16", "sweep: omega of the speed traces, rad/s"}},
-       {"trace_periods", {"2", "sweep: periods recorded in the traces (0: none)"}},
-       {"threads", {std::to_string(cores), "worker threads"}},
-       {"timestep", {"", "time step, s; when not given, the scene's"}},
-       {"config", {"", "plugin keys to override, key=value,key=value"}},
-       {"resume",
-        {"yes",
-         "sweep: keep the rows already in the CSV when its .settings file matches (scene and "
-         "model text, clock, periods, time step, config; not the code version): yes, no"}},
-       {"scene", {"", "MJCF scene; when not given, the embedded scenes/sandbot.xml"}},
-       {"out", {"results/sandbot", "output folder"}}},
+      render::WithRenderOptions(
+          {{"phi",
+            {"",
+             "volume fractions; when not given, demo: 0.58,0.63; sweep: 0.580,0.590,0.600,0.611,"
+             "0.616,0.622,0.633; sensitivity: 0.600,0.633"}},
+           {"omega",
+            {"",
+             "clock frequencies, rad/s; when not given, demo, sensitivity: 16; sweep: 4,6,...,28"}},
+           {"stance_sweep", {"1.0", "clock: angle swept slowly in stance, rad"}},
+           {"duty", {"0.5", "clock: fraction of the period in stance"}},
+           {"offset", {"0", "clock: centre of the stance sweep, rad from straight down"}},
+           {"startup", {"3", "clock periods of start-up, not measured"}},
+           {"periods", {"5", "clock periods over which the speed is measured"}},
+           {"trace_phi", {"0.600,0.633", "sweep: phi of the speed traces (Fig. 2B inset)"}},
+           {"trace_omega", {"16", "sweep: omega of the speed traces, rad/s"}},
+           {"trace_periods", {"2", "sweep: periods recorded in the traces (0: none)"}},
+           {"threads", {std::to_string(cores), "worker threads"}},
+           {"timestep", {"", "time step, s; when not given, the scene's"}},
+           {"config", {"", "plugin keys to override, key=value,key=value"}},
+           {"resume",
+            {"yes",
+             "sweep: keep the rows already in the CSV when its .settings file matches (scene and "
+             "model text, clock, periods, time step, config; not the code version): yes, no"}},
+           {"scene", {"", "MJCF scene; when not given, the embedded scenes/sandbot.xml"}},
+           {"out", {"results/sandbot", "output folder"}}},
+          std::string("track:") + sandbot::kChassisBody),
       static_cast<int>(rest.size()), rest.data());
   if (!conflict.empty()) app::Die(conflict);
   if (mode.empty()) {
     std::fprintf(stderr, "terradyn_sandbot: error: no mode given\n%s(--help lists the options)\n",
                  kModes);
     return 2;
+  }
+  render::Recorder recorder(render::FromAppOptions(opt), app::Die);
+  if (recorder.enabled() && mode != "--demo") {
+    app::Die("rendering (--video, --frames, --still) records the --demo walks only, not " + mode +
+             "'s many parallel runs; render one of them with --demo --phi A,B --omega W");
   }
 
   Setup s;
@@ -538,6 +567,13 @@ int Main(int argc, char** argv) {
   } else {
     std::string error;
     if (!sandbot::SceneFromFile(opt.Text("scene"), &s.scene, &error)) app::Die(error);
+  }
+  if (recorder.enabled()) {
+    s.scene.xml = recorder.options().ApplyDrawToggles(s.scene.xml);
+    for (auto& include : s.scene.includes) {
+      include.second = recorder.options().ApplyDrawToggles(include.second);
+    }
+    s.recorder = &recorder;
   }
   s.overrides = ParseConfig(opt.Text("config"));
   for (const auto& [k, v] : s.overrides) {

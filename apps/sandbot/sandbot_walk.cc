@@ -157,7 +157,7 @@ std::string ValidateWalk(const WalkSettings& s) {
   return "";
 }
 
-WalkResult Walk(const mjModel* m, const WalkSettings& s) {
+WalkResult Walk(const mjModel* m, const WalkSettings& s, const StepObserver& after_step) {
   WalkResult out;
   Robot robot;
   std::string error;
@@ -211,6 +211,7 @@ WalkResult Walk(const mjModel* m, const WalkSettings& s) {
       out.finite = false;
       break;
     }
+    if (after_step) after_step(m, d);
     const double t = d->time, x = root[0], y = root[1];
     while (next_mark < marks && t >= t_start + next_mark * period - 1e-12 * period) {
       const double tm = t_start + next_mark * period;

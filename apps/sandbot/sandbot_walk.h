@@ -7,6 +7,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -85,9 +86,14 @@ struct WalkResult {
   std::vector<TracePoint> trace;
 };
 
+// Called after every step of a walk with its model and state (e.g. a render::Recorder's
+// MaybeCapture); it must not change the state.
+using StepObserver = std::function<void(const mjModel* m, mjData* d)>;
+
 // Runs one walk on its own mjData (thread-safe for a shared, read-only m). The result depends
-// only on m and s: the same inputs give bit-identical results.
-WalkResult Walk(const mjModel* m, const WalkSettings& s);
+// only on m and s: the same inputs give bit-identical results. `after_step` (may be empty) sees
+// the state after every step.
+WalkResult Walk(const mjModel* m, const WalkSettings& s, const StepObserver& after_step = {});
 
 }  // namespace terradyn::sandbot
 

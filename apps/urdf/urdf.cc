@@ -44,6 +44,7 @@ const char kUsage[] =
   --actuators KIND       position (default), velocity or none: one servo per movable joint
   --kp VALUE             position gain for every servo (default: from effort, see README)
   --kv VALUE             damping (position) or velocity gain (default: dampratio 1 / from effort)
+  --armature VALUE       rotor inertia added to every movable joint, kg m^2 or kg (default 0)
   --height M             lowest collision geometry above the surface (default 0.01)
   --model NAME           force model: yield (default), rft, rft3d
   --medium NAME          medium preset (default poppy_seeds_loose)
@@ -130,8 +131,8 @@ std::string CheckScene(const std::string& path, int steps) {
 int Main(int argc, char** argv) {
   const std::set<std::string> flags = {"list", "fixed-base", "self-collision", "no-visuals"};
   const std::set<std::string> valued = {
-      "out",   "tag",    "package-path", "actuators", "kp",          "kv",       "height",
-      "model", "medium", "phi",          "config",    "floor-depth", "timestep", "check-steps"};
+      "out",    "tag", "package-path", "actuators",   "kp",       "kv",          "height",  "model",
+      "medium", "phi", "config",       "floor-depth", "timestep", "check-steps", "armature"};
   std::string urdf;
   std::map<std::string, std::vector<std::string>> values;
   std::set<std::string> set_flags;
@@ -192,6 +193,8 @@ int Main(int argc, char** argv) {
     if (values.count("kp")) o.kp = ParseNumber("kp", last("kp", ""));
     if (values.count("kv")) o.kv = ParseNumber("kv", last("kv", ""));
     if (o.kp < 0 || o.kv < 0) Fail("--kp and --kv must be > 0");
+    if (values.count("armature")) o.armature = ParseNumber("armature", last("armature", ""));
+    if (o.armature < 0) Fail("--armature must be >= 0");
     o.height = ParseNumber("height", last("height", "0.01"));
     o.model = last("model", "yield");
     o.medium = last("medium", "poppy_seeds_loose");

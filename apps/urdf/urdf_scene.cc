@@ -701,6 +701,9 @@ void SceneWriter::JointXml(std::ostringstream& x, const Joint& j, const std::str
   std::string dynamics;
   if (j.damping != 0) dynamics += " damping=\"" + Num(j.damping) + "\"";
   if (j.friction != 0) dynamics += " frictionloss=\"" + Num(j.friction) + "\"";
+  // Motor and gearbox inertia seen at the joint: not in URDF, given by --armature.
+  if (j.Movable() && options_.armature > 0)
+    dynamics += " armature=\"" + Num(options_.armature) + "\"";
   if (j.type == "planar") {
     // Motion in the plane normal to the axis: two slides and a hinge about the axis.
     const Vec3 t = std::fabs(a[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};

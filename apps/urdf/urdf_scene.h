@@ -84,6 +84,7 @@ struct Options {
   std::string actuators = "position";  // position, velocity, none
   double kp = 0;                       // 0: automatic (see the README)
   double kv = 0;                       // 0: automatic
+  double armature = 0;                 // added to every movable joint, kg m^2 (or kg); 0: none
   double height = 0.01;                // lowest collision geometry above the surface, m
   std::string model = "yield", medium = "poppy_seeds_loose", phi;
   std::vector<std::pair<std::string, std::string>> config;  // more plugin keys
