@@ -22,3 +22,13 @@ set_tests_properties(python.plugin PROPERTIES
 
 # Style: every tracked C++ file is clang-formatted (Google style, 100 columns).
 add_test(NAME style.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+
+# The generic runner: any scene steps; bad input exits non-zero.
+if(TARGET terradyn_run)
+  add_test(NAME apps.run_scene COMMAND terradyn_run --scene ${PROJECT_SOURCE_DIR}/scenes/penetration.xml
+           --ctrl -0.01 --duration 0.5)
+  set_tests_properties(apps.run_scene PROPERTIES PASS_REGULAR_EXPRESSION "net granular force")
+  add_test(NAME apps.run_bad_ctrl COMMAND terradyn_run --scene ${PROJECT_SOURCE_DIR}/scenes/penetration.xml
+           --ctrl "1 2")
+  set_tests_properties(apps.run_bad_ctrl PROPERTIES WILL_FAIL TRUE)
+endif()
