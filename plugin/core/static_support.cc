@@ -20,7 +20,7 @@ void StaticSupport::Read(const double* state, Eigen::Vector3d* strain_velocity,
 }
 
 void StaticSupport::Advance(double* state, const Eigen::Vector3d& com_velocity, double force,
-                            double mass, double turning_mass, double dt, bool submerged) const {
+                            double mass, double dt, bool submerged) const {
   if (!submerged || !com_velocity.allFinite() || !std::isfinite(force)) {
     Reset(state);
     return;
@@ -29,12 +29,12 @@ void StaticSupport::Advance(double* state, const Eigen::Vector3d& com_velocity, 
   // the way up, and onset stiffness that followed it at once would chatter.
   const double hold = std::max(0.0, 1 - dt / kHoldTime);
   double v_b = std::max(v_reg_, hold * state[3]), s_max = std::max(s_yield_, hold * state[4]);
-  // Both bounds take the turning mass: the strain acts on every element, so its stiffness reaches
-  // the body's rotation too (with the translational mass alone a resting box rocks unstably).
-  (void)mass;
-  if (turning_mass > 0 && force > 0) {
-    v_b = std::max(v_b, force * dt / turning_mass);
-    s_max = std::max(s_max, kFullStrain * force * dt * dt / turning_mass);
+  // Both bounds take the mass seen at the farthest element, rotation included: the strain acts on
+  // every element, so its stiffness reaches the body's rotation too (with the translational mass
+  // alone a resting box rocked unstably).
+  if (mass > 0 && force > 0) {
+    v_b = std::max(v_b, force * dt / mass);
+    s_max = std::max(s_max, kFullStrain * force * dt * dt / mass);
   }
   Eigen::Vector3d s(state[0], state[1], state[2]);
   s += com_velocity * dt;

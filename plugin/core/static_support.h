@@ -47,12 +47,11 @@ class StaticSupport {
   void Read(const double* state, Eigen::Vector3d* strain_velocity, double* onset_speed) const;
 
   // One step: com_velocity is the body's new centre-of-mass velocity, force the magnitude of its
-  // last granular force (N), mass the effective mass of its translation and turning_mass that of
-  // its elements including rotation (kg; <= 0: no adaptation), dt the time step, submerged
-  // whether any of its elements touched the grains (if not, the strain is released). Both
-  // bounds follow turning_mass; mass is kept for diagnostics and future use.
+  // last granular force (N), mass the effective mass at its farthest element, rotation included
+  // (kg; <= 0: no adaptation), dt the time step, submerged whether any of its elements touched
+  // the grains (if not, the strain is released).
   void Advance(double* state, const Eigen::Vector3d& com_velocity, double force, double mass,
-               double turning_mass, double dt, bool submerged) const;
+               double dt, bool submerged) const;
 
   double regularization_speed() const { return v_reg_; }
   double yield_displacement() const { return s_yield_; }

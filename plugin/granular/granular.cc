@@ -359,11 +359,10 @@ void Granular::Advance(const mjModel* m, mjData* d) {
       translation = std::max(translation, tk);
       rotation = std::max(rotation, rk);
     }
-    const double turning = translation + reach_[slot] * reach_[slot] * rotation;
-    const double mass = translation > 0 ? 1 / translation : 0;
-    const double turning_mass = turning > 0 ? 1 / turning : 0;
+    const double inverse_mass = translation + reach_[slot] * reach_[slot] * rotation;
+    const double mass = inverse_mass > 0 ? 1 / inverse_mass : 0;
     support_->Advance(d->plugin_state + state_adr_ + StaticSupport::kStatePerBody * slot, v, force,
-                      mass, turning_mass, m->opt.timestep, submerged);
+                      mass, m->opt.timestep, submerged);
   }
 }
 
