@@ -1,7 +1,7 @@
 # Off-screen rendering through MuJoCo (the penetration and SandBot scenes, and both apps) with the
 # plugin loaded by mj_loadPluginLibrary from TERRADYN_PLUGIN. Needs EGL (CI: Mesa llvmpipe),
 # ffmpeg and ffprobe; fails, does not skip, without them.
-add_executable(render_test render_test.cc sandbot_render_test.cc
+add_executable(render_test render_test.cc sandbot_render_test.cc image_probe.cc
   ${PROJECT_SOURCE_DIR}/tests/plugin/test_util.cc)
 target_link_libraries(render_test PRIVATE terradyn_render GTest::gtest_main)
 target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR})
