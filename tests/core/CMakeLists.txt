@@ -10,7 +10,9 @@ gtest_discover_tests(core_test TEST_PREFIX core.)
 
 # Unit tests of the resistive force theory models (Li 2013 / Treers 2021, Agarwal 2023).
 add_executable(core_rft_test
+  law_checks.cc
   rft_law_test.cc
   rft3d_law_test.cc)
 target_link_libraries(core_rft_test PRIVATE terradyn_core GTest::gtest_main)
+target_include_directories(core_rft_test PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(core_rft_test TEST_PREFIX core.)

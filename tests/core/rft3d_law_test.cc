@@ -18,6 +18,7 @@
 #include "plugin/core/medium.h"
 #include "plugin/core/rft_law.h"
 #include "plugin/core/surface_elements.h"
+#include "tests/core/law_checks.h"
 
 namespace terradyn {
 namespace {
@@ -41,19 +42,6 @@ Matrix3d AxisAlongY() {
   Matrix3d r;
   r << 1, 0, 0, 0, 0, -1, 0, 1, 0;
   return r;
-}
-
-std::vector<Vector3d> GridDirections(int n_theta, int n_phi) {
-  std::vector<Vector3d> d = {Vector3d::UnitZ(), -Vector3d::UnitZ()};
-  for (int i = 1; i < n_theta; ++i) {
-    const double theta = kPi * i / n_theta;
-    for (int j = 0; j < n_phi; ++j) {
-      const double phi = 2 * kPi * j / n_phi;
-      d.emplace_back(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
-                     std::cos(theta));
-    }
-  }
-  return d;
 }
 
 std::vector<SurfaceElement> Elements(const ShapeSpec& spec, double element_size) {
@@ -183,34 +171,6 @@ TEST(Rft3dLaw, FrictionConeBoundsTheTangentialStress) {
   }
   std::printf("friction cone: the along-motion safeguard acted on %lld of %lld (n, u) pairs\n",
               safeguarded, checked);
-}
-
-struct ResistiveReport {
-  long long checked = 0, violations = 0;
-  double worst = -1e300;
-  Vector3d worst_n = Vector3d::Zero(), worst_u = Vector3d::Zero();
-};
-
-ResistiveReport CheckResistive(const ForceLaw& law, double speed,
-                               const std::vector<Vector3d>& directions) {
-  ResistiveReport r;
-  for (const Vector3d& n : directions) {
-    for (const Vector3d& u : directions) {
-      if (!(n.dot(u) > 0)) continue;
-      const Vector3d t = law.Traction(n, speed * u, 0.05);
-      ++r.checked;
-      const double power = t.dot(u);
-      const double norm = t.norm();
-      if (!t.allFinite() || power > 1e-12 * norm) ++r.violations;
-      const double ratio = norm > 0 ? power / norm : 0;
-      if (!t.allFinite() || ratio > r.worst) {
-        r.worst = t.allFinite() ? ratio : 1e300;
-        r.worst_n = n;
-        r.worst_u = u;
-      }
-    }
-  }
-  return r;
 }
 
 TEST(Rft3dLaw, NeverPushesAlongTheMotionForAnyPreset) {

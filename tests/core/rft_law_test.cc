@@ -16,6 +16,7 @@
 #include "plugin/core/geom_force.h"
 #include "plugin/core/medium.h"
 #include "plugin/core/surface_elements.h"
+#include "tests/core/law_checks.h"
 
 namespace terradyn {
 namespace {
@@ -32,18 +33,6 @@ Eigen::Matrix3d Yaw(double angle) {
 
 // Unit vectors on a latitude-longitude grid: n_theta + 1 latitudes from pole to pole (both poles
 // once), n_phi longitudes starting on the x axis, so the axes and the equator are included.
-std::vector<Vector3d> GridDirections(int n_theta, int n_phi) {
-  std::vector<Vector3d> d = {Vector3d::UnitZ(), -Vector3d::UnitZ()};
-  for (int i = 1; i < n_theta; ++i) {
-    const double theta = kPi * i / n_theta;
-    for (int j = 0; j < n_phi; ++j) {
-      const double phi = 2 * kPi * j / n_phi;
-      d.emplace_back(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
-                     std::cos(theta));
-    }
-  }
-  return d;
-}
 
 // ------------------------------------------------------------------------------------------------
 // Li 2013 coefficients.
@@ -301,34 +290,6 @@ TEST(RftLaw, DynamicTermAddsMinusNLambdaRhoVnSquared) {
 
 // ------------------------------------------------------------------------------------------------
 // Resistive: a traction never pushes along the motion (physics reference, section 13).
-
-struct ResistiveReport {
-  long long checked = 0, violations = 0;
-  double worst = -1e300;  // largest t.u / |t|
-  Vector3d worst_n = Vector3d::Zero(), worst_u = Vector3d::Zero();
-};
-
-ResistiveReport CheckResistive(const ForceLaw& law, double speed,
-                               const std::vector<Vector3d>& directions) {
-  ResistiveReport r;
-  for (const Vector3d& n : directions) {
-    for (const Vector3d& u : directions) {
-      if (!(n.dot(u) > 0)) continue;
-      const Vector3d t = law.Traction(n, speed * u, 0.05);
-      ++r.checked;
-      const double power = t.dot(u);
-      const double norm = t.norm();
-      if (!t.allFinite() || power > 1e-12 * norm) ++r.violations;
-      const double ratio = norm > 0 ? power / norm : 0;
-      if (!t.allFinite() || ratio > r.worst) {
-        r.worst = t.allFinite() ? ratio : 1e300;
-        r.worst_n = n;
-        r.worst_u = u;
-      }
-    }
-  }
-  return r;
-}
 
 TEST(RftLaw, NeverPushesAlongTheMotionForAnyPreset) {
   const std::vector<Vector3d> fine = GridDirections(24, 48), coarse = GridDirections(12, 24);

@@ -1,0 +1,29 @@
+// Checks shared by the force-law tests: a grid of unit directions and the resistive check.
+
+#ifndef TERRADYN_TESTS_CORE_LAW_CHECKS_H_
+#define TERRADYN_TESTS_CORE_LAW_CHECKS_H_
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "plugin/core/force_law.h"
+
+namespace terradyn {
+
+// The poles and n_theta - 1 rings of n_phi directions, evenly in angle.
+std::vector<Eigen::Vector3d> GridDirections(int n_theta, int n_phi);
+
+struct ResistiveReport {
+  long long checked = 0, violations = 0;
+  double worst = -1e300;  // largest t.u / |t|
+  Eigen::Vector3d worst_n = Eigen::Vector3d::Zero(), worst_u = Eigen::Vector3d::Zero();
+};
+
+// For every leading pair (n, u) of the directions: the traction at `speed` along u, 5 cm deep,
+// must be finite and never push along u (t.u <= 1e-12 |t|).
+ResistiveReport CheckResistive(const ForceLaw& law, double speed,
+                               const std::vector<Eigen::Vector3d>& directions);
+
+}  // namespace terradyn
+
+#endif  // TERRADYN_TESTS_CORE_LAW_CHECKS_H_
