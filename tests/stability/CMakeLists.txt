@@ -1,0 +1,9 @@
+# Stability on stiff and extreme cases (issue #5): loads libterradyn with mj_loadPluginLibrary
+# from TERRADYN_PLUGIN, like the plugin tests, and shares their helpers.
+find_package(Threads REQUIRED)
+add_executable(stability_test stability_test.cc ${PROJECT_SOURCE_DIR}/tests/plugin/test_util.cc)
+target_link_libraries(stability_test PRIVATE terradyn::mujoco GTest::gtest_main Threads::Threads)
+target_include_directories(stability_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(stability_test terradyn)
+gtest_discover_tests(stability_test TEST_PREFIX stability.
+  PROPERTIES ENVIRONMENT "TERRADYN_PLUGIN=$<TARGET_FILE:terradyn>")
