@@ -1,5 +1,7 @@
-add_library(terradyn_app STATIC common/app.cc common/probe.cc common/scene.cc)
-target_link_libraries(terradyn_app PUBLIC terradyn)
+add_library(terradyn_app STATIC common/app.cc common/probe.cc common/scene.cc common/sweep.cc
+            common/wedge.cc)
+find_package(Threads REQUIRED)
+target_link_libraries(terradyn_app PUBLIC terradyn Threads::Threads)
 target_link_libraries(terradyn_app PUBLIC terradyn::mujoco)
 target_include_directories(terradyn_app PUBLIC ${PROJECT_SOURCE_DIR})
 
@@ -21,7 +23,7 @@ add_executable(terradyn_convergence convergence/convergence.cc)
 target_link_libraries(terradyn_convergence PRIVATE terradyn_app)
 
 # Apps with their own folder and CMakeLists (robots, rendering).
-foreach(app_dir render run sandbot urdf)
+foreach(app_dir render run sandbot urdf drag swimmer)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app_dir}/CMakeLists.txt)
     add_subdirectory(${app_dir})
   endif()

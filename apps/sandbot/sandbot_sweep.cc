@@ -1,23 +1,13 @@
 #include "apps/sandbot/sandbot_sweep.h"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
 namespace terradyn::sandbot {
 namespace {
-
-double Now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 std::string Number(double v) {
   char buf[32];
@@ -30,49 +20,9 @@ std::string Number(double v) {
 std::vector<WalkResult> RunWalks(
     const std::vector<WalkJob>& jobs, int threads,
     const std::function<void(size_t index, const WalkResult& result)>& done) {
-  std::vector<WalkResult> results(jobs.size());
-  std::atomic<size_t> next{0};
-  std::mutex lock;
-  const auto work = [&]() {
-    for (size_t i = next++; i < jobs.size(); i = next++) {
-      WalkResult r = Walk(jobs[i].model, jobs[i].settings);
-      std::lock_guard<std::mutex> guard(lock);
-      results[i] = std::move(r);
-      if (done) done(i, results[i]);
-    }
-  };
-  const int n = std::max(1, std::min<int>(threads, static_cast<int>(jobs.size())));
-  if (n == 1) {
-    work();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < n; ++t) pool.emplace_back(work);
-    for (std::thread& t : pool) t.join();
-  }
-  return results;
-}
-
-ProgressBar::ProgressBar(std::string label, size_t total)
-    : label_(std::move(label)), total_(total), tty_(isatty(STDERR_FILENO) != 0), start_(Now()) {
-  Update(0);
-}
-
-void ProgressBar::Update(size_t done) {
-  constexpr int kWidth = 30;
-  const double share = total_ ? static_cast<double>(done) / static_cast<double>(total_) : 1.0;
-  const int tenth = static_cast<int>(std::floor(share * 10));
-  if (!tty_ && tenth == last_tenth_) return;
-  last_tenth_ = tenth;
-  const int filled = static_cast<int>(std::lround(share * kWidth));
-  std::string bar(static_cast<size_t>(filled), '#');
-  bar.append(static_cast<size_t>(kWidth - filled), '.');
-  std::fprintf(stderr, "%s%s [%s] %zu/%zu runs, %.1f s%s", tty_ ? "\r" : "", label_.c_str(),
-               bar.c_str(), done, total_, Now() - start_, tty_ ? "" : "\n");
-  std::fflush(stderr);
-}
-
-void ProgressBar::Finish() {
-  if (tty_) std::fprintf(stderr, "\n");
+  return app::RunParallel<WalkResult>(
+      jobs.size(), threads, [&jobs](size_t i) { return Walk(jobs[i].model, jobs[i].settings); },
+      done);
 }
 
 const char kSweepHeader[] =

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "apps/common/sweep.h"
 #include "apps/sandbot/sandbot_walk.h"
 
 namespace terradyn::sandbot {
@@ -30,21 +31,8 @@ std::vector<WalkResult> RunWalks(
     const std::vector<WalkJob>& jobs, int threads,
     const std::function<void(size_t index, const WalkResult& result)>& done = {});
 
-// A progress bar on stderr: "[#####.....] done/total runs, elapsed s". Redrawn in place on a
-// terminal; on anything else one line per tenth of the work.
-class ProgressBar {
- public:
-  ProgressBar(std::string label, size_t total);
-  void Update(size_t done);
-  void Finish();
-
- private:
-  std::string label_;
-  size_t total_;
-  bool tty_;
-  int last_tenth_ = -1;
-  double start_;
-};
+// The progress bar of every sweep (apps/common/sweep.h).
+using ProgressBar = app::ProgressBar;
 
 // Speed-vs-omega table.
 extern const char kSweepHeader[];

@@ -1,0 +1,118 @@
+// The drag rig through MuJoCo and terradyn.granular (linked): a vertical plate under the yield law
+// feels F_d = alpha_d w z^2 (seed paper Fig. 1D), rising with phi; wedge heads sit where they are
+// asked to and feel the lift of Fig. 5A under 3D-RFT.
+
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <string>
+
+#include "apps/common/app.h"
+#include "apps/drag/drag_rig.h"
+#include "plugin/core/medium.h"
+
+namespace terradyn::drag {
+namespace {
+
+DragResult DragIt(const Intruder& in, const DragSettings& s) {
+  mjModel* m = app::LoadModelFromText(DragScene(in, s), "drag test scene");
+  DragResult r = Drag(m, s);
+  mj_deleteModel(m);
+  return r;
+}
+
+TEST(DragRig, VerticalPlateUnderYieldFeelsAlphaDWZSquaredRisingWithPhi) {
+  const MediumPreset* preset = FindMediumPreset("poppy_seeds");
+  ASSERT_NE(preset, nullptr);
+  Intruder plate;  // 3.81 cm wide, 6.98 cm deep
+  DragSettings s;
+  s.distance = 0.03;
+  double last = 0;
+  for (const char* phi : {"0.58", "0.62", "0.64"}) {
+    s.phi = phi;
+    const DragResult r = DragIt(plate, s);
+    ASSERT_TRUE(r.finite);
+    const double expected = YieldCoefficientsAt(*preset, std::stod(phi)).alpha_d * plate.width *
+                            plate.depth * plate.depth;
+    EXPECT_NEAR(r.mean_drag, expected, 0.01 * expected) << "phi " << phi;
+    EXPECT_GT(r.mean_drag, last) << "phi " << phi;
+    EXPECT_NEAR(r.mean_lift, 0, 1e-6 * expected) << "no lift on a plate moving along its normal";
+    last = r.mean_drag;
+    // The trace: time, displacement and force, sampled every millimetre.
+    ASSERT_GT(r.trace.size(), 25u);
+    EXPECT_NEAR(r.trace.back().displacement, s.distance, 2e-3);
+    EXPECT_NEAR(-r.trace.back().fx, expected, 0.01 * expected);
+  }
+  // Twice as deep: four times the drag (the z^2).
+  s.phi = "0.6";
+  Intruder deep = plate;
+  deep.depth = 2 * plate.depth;
+  EXPECT_NEAR(DragIt(deep, s).mean_drag / DragIt(plate, s).mean_drag, 4.0, 0.04);
+}
+
+TEST(DragRig, WedgeSitsAtItsDepthWithItsLeadingFaceAtAlpha) {
+  for (double alpha : {30.0, 90.0, 150.0}) {
+    Intruder in;
+    in.shape = "wedge";
+    in.wedge.alpha_deg = alpha;
+    ASSERT_EQ(CheckIntruder(in), "");
+    DragSettings s;
+    s.medium = "plastic_6mm";
+    s.phi = "";
+    mjModel* m = app::LoadModelFromText(DragScene(in, s), "wedge");
+    mjData* d = mj_makeData(m);
+    mj_forward(m, d);
+    const int g = mj_name2id(m, mjOBJ_GEOM, "intruder");
+    ASSERT_GE(g, 0);
+    const int mesh = m->geom_dataid[g];
+    double zmin = 1, zmax = -1, x_at_bottom = -1, x_at_top = -1;
+    for (int k = 0; k < m->mesh_vertnum[mesh]; ++k) {
+      const float* v = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + k);
+      double w[3];
+      for (int i = 0; i < 3; ++i) {
+        w[i] = d->geom_xpos[3 * g + i];
+        for (int j = 0; j < 3; ++j) w[i] += d->geom_xmat[9 * g + 3 * i + j] * v[j];
+      }
+      if (w[2] < zmin - 1e-6) zmin = w[2], x_at_bottom = w[0];
+      if (w[2] > zmin - 1e-6 && w[2] < zmin + 1e-6) x_at_bottom = std::max(x_at_bottom, w[0]);
+      if (w[2] > zmax) zmax = w[2], x_at_top = w[0];
+    }
+    EXPECT_NEAR(zmin, -in.wedge_depth, 1e-5) << alpha;
+    EXPECT_NEAR(zmax - zmin, in.wedge.height, 1e-5) << alpha;
+    EXPECT_NEAR(x_at_bottom, 0, 1e-5) << "the lower leading edge at x = 0";
+    const double deg = std::atan2(zmax - zmin, x_at_top - x_at_bottom) * 180 / 3.14159265358979;
+    EXPECT_NEAR(deg, alpha, 0.01);
+    mj_deleteData(d);
+    mj_deleteModel(m);
+  }
+  Intruder bad;
+  bad.shape = "wedge";
+  bad.wedge.alpha_deg = 180;
+  EXPECT_NE(CheckIntruder(bad), "");
+  bad.shape = "cone";
+  EXPECT_NE(CheckIntruder(bad), "");
+}
+
+// Seed paper Fig. 5A: small alpha lifts, more than the flipped wedge (180 - alpha) sinks.
+TEST(DragRig, SmallAngleWedgeLiftsMoreThanTheFlippedOneSinksUnderRft3d) {
+  DragSettings s;
+  s.model = "rft3d";
+  s.medium = "plastic_6mm";
+  s.distance = 0.02;
+  s.skip = 0.005;
+  Intruder in;
+  in.shape = "wedge";
+  in.wedge.alpha_deg = 30;
+  const DragResult small = DragIt(in, s);
+  in.wedge.alpha_deg = 150;
+  const DragResult flipped = DragIt(in, s);
+  EXPECT_GT(small.mean_lift, 0);
+  EXPECT_LT(flipped.mean_lift, 0);
+  EXPECT_GT(small.mean_lift, 2 * -flipped.mean_lift);
+  EXPECT_GT(small.mean_drag, 0);
+  EXPECT_GT(flipped.mean_drag, 0);
+}
+
+}  // namespace
+}  // namespace terradyn::drag
