@@ -184,6 +184,22 @@ int CountTaggedBodies(const mjModel* m, int instance) {
   return static_cast<int>(bodies.size());
 }
 
+// The largest stress per depth (N/m^3) the law gives a face moving along its normal, over the 26
+// directions to the faces, edges and corners of a cube: the grains' stiffness per area.
+double MaxStressPerDepth(const ForceLaw& law) {
+  double best = 0;
+  for (int x = -1; x <= 1; ++x) {
+    for (int y = -1; y <= 1; ++y) {
+      for (int z = -1; z <= 1; ++z) {
+        if (x == 0 && y == 0 && z == 0) continue;
+        const Eigen::Vector3d n = Eigen::Vector3d(x, y, z).normalized();
+        best = std::max(best, law.QuasiStatic(n, n, 1.0, 0).norm());
+      }
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 int Granular::StateSize(const mjModel* m, int instance) {
@@ -316,6 +332,36 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
       reach = std::max(reach, (pos - com).norm() + m->geom_rbound[tg.geom]);
     }
     g->reach_.push_back(reach);
+  }
+  // Stable time step (README, "Time step"): per tagged body, the grains resist penetration like a
+  // stiffness k = alpha_max S / 2 (S / 2, half the tagged area, bounds the area a convex body
+  // presents to any direction), and MuJoCo's explicit integration of plugin forces on the body's
+  // mass m is stable below 2 / omega = 2 sqrt(m / k). m: the smaller of the body's mass and its
+  // mean translational effective mass at qpos0 (body_invweight0; 0 while the model compiles, when
+  // no estimate is made).
+  const double alpha_max = MaxStressPerDepth(*g->law_);
+  for (int body : g->bodies_) {
+    double area = 0;
+    for (const TaggedGeom& tg : g->geoms_) {
+      if (tg.body != body) continue;
+      for (const SurfaceElement& e : tg.elements) area += e.area;
+    }
+    const double inverse = m->body_invweight0[2 * body];
+    const double mass = inverse > 0 ? std::min(m->body_mass[body], 1 / inverse) : 0;
+    if (!(mass > 0) || !(area > 0) || !(alpha_max > 0)) continue;
+    const double step = 2 * std::sqrt(mass / (alpha_max * area / 2));
+    if (step < g->stable_timestep_) {
+      g->stable_timestep_ = step;
+      g->stable_body_ = body;
+    }
+  }
+  if (m->opt.timestep > g->stable_timestep_) {
+    mju_warning(
+        "%s instance '%s': timestep %g s exceeds the stable step estimate %g s (body '%s': "
+        "2 sqrt(m / k), the grains' stiffness k = alpha_max S / 2); explicit integration of the "
+        "granular force may overshoot and gain energy: use a timestep below %g s",
+        kGranularPluginName, g->name_.c_str(), m->opt.timestep, g->stable_timestep_,
+        Name(m, mjOBJ_BODY, g->stable_body_).c_str(), g->stable_timestep_);
   }
   return g;
 }

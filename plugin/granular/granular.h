@@ -10,6 +10,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -80,6 +81,10 @@ class Granular {
   // Sum of the last forces over all tagged geoms (N, world frame).
   Eigen::Vector3d NetForce() const;
   long long element_count() const;
+  // Estimated largest stable time step (s; README, "Time step") and the body that sets it
+  // (infinity and -1 when no body has mass and area).
+  double stable_timestep() const { return stable_timestep_; }
+  int stable_body() const { return stable_body_; }
   const DrawConfig& draw() const { return draw_; }
   // Geoms the drawing could not add because the scene was full (scn->maxgeom), in all frames.
   long long dropped_geoms() const { return dropped_geoms_; }
@@ -101,6 +106,8 @@ class Granular {
   DrawConfig draw_;
   long long dropped_geoms_ = 0;
   bool warned_full_ = false;
+  double stable_timestep_ = std::numeric_limits<double>::infinity();
+  int stable_body_ = -1;
 };
 
 }  // namespace terradyn

@@ -442,5 +442,57 @@ TEST(Threads, TumblingBodiesLoseEnergyUnderEveryIntegrator) {
   }
 }
 
+// Collects mju_warning messages while it lives.
+class WarningCollector {
+ public:
+  WarningCollector() {
+    messages().clear();
+    previous_ = mju_user_warning;
+    mju_user_warning = [](const char* message) { messages().push_back(message); };
+  }
+  ~WarningCollector() { mju_user_warning = previous_; }
+  static std::vector<std::string>& messages() {
+    static std::vector<std::string> m;
+    return m;
+  }
+
+ private:
+  void (*previous_)(const char*);
+};
+
+TEST(TimeStep, LoadWarnsWhenTheStepExceedsTheEstimate) {
+  // 10 g, 2 cm plate in Mars simulant (alpha_p 3.05 N/cm^3): k = alpha_p S / 2 with S the plate's
+  // area (two faces and the rim: 2 (4e-4) + 4 (0.02)(0.002)) gives 2 sqrt(m / k) = 4.5 ms.
+  const double area = 2 * 0.02 * 0.02 + 4 * 0.02 * 0.002, k = kMars * area / 2;
+  const double estimate = 2 * std::sqrt(0.01 / k);
+  for (double timestep : {0.5 * estimate, 1.5 * estimate}) {
+    WarningCollector warnings;
+    std::string error;
+    mjModel* m = LoadXml(Scene(Medium("yield", kMars), Plate(0.02, 0.01),
+                               "<option timestep=\"" + Num(timestep) + "\"/>"),
+                         &error);
+    ASSERT_NE(m, nullptr) << error;
+    mjData* d = mj_makeData(m);
+    const std::vector<std::string>& seen = WarningCollector::messages();
+    if (timestep < estimate) {
+      EXPECT_TRUE(seen.empty()) << seen.front();
+    } else {
+      // Once per mjData, like every warning of the plugin: the compiler's own (at mj_loadXML)
+      // and ours (mj_makeData), the same text naming the instance, the time step and the
+      // estimate.
+      ASSERT_EQ(seen.size(), 2u);
+      EXPECT_EQ(seen[0], seen[1]);
+      EXPECT_NE(seen[0].find("instance 'bed'"), std::string::npos) << seen[0];
+      EXPECT_NE(seen[0].find("timestep " + Num(timestep).substr(0, 5)), std::string::npos)
+          << seen[0];
+      const size_t at = seen[0].find("estimate ");
+      ASSERT_NE(at, std::string::npos) << seen[0];
+      EXPECT_NEAR(std::stod(seen[0].substr(at + 9)), estimate, 1e-4 * estimate) << seen[0];
+    }
+    mj_deleteData(d);
+    mj_deleteModel(m);
+  }
+}
+
 }  // namespace
 }  // namespace terradyn::testing
