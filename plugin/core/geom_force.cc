@@ -61,7 +61,8 @@ bool LeadingShare(const SurfaceElement& e, const Eigen::Matrix3d& rotation,
 
 Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& motion,
                  double surface_height, const ForceLaw& law, const Eigen::Vector3d& strain_velocity,
-                 double regularization_speed, Eigen::Vector3d* element_forces) {
+                 double regularization_speed, Eigen::Vector3d* element_forces,
+                 const MemoryView* memory) {
   const double v_reg = regularization_speed > 0 ? regularization_speed : law.regularization_speed();
   Wrench w;
   const Eigen::Matrix3d& R = motion.rotation;
@@ -93,14 +94,53 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
     } else if (!LeadingShare(e, R, m, &n, &share)) {
       continue;
     }
-    const Eigen::Vector3d f =
-        law.Traction(n, m, v, effective, e.normal_spread, v_reg) * (e.area * share);
+    Eigen::Vector3d f = law.Traction(n, m, v, effective, e.normal_spread, v_reg) * (e.area * share);
+    if (memory) {
+      const Eigen::Vector3d p = motion.position + r;
+      f *= memory->memory->Scale(memory->state, p.x(), p.y(), std::max(depth, 0.0), memory->time,
+                                 memory->id);
+    }
     if (element_forces) element_forces[i] = f;
     w.force += f;
     w.torque += r.cross(f);
     ++w.active_elements;
   }
   return w;
+}
+
+void GeomDeposit(const std::vector<SurfaceElement>& elements, const GeomMotion& motion,
+                 double surface_height, const MediumMemory& memory, double* state, double dt,
+                 double time, int id) {
+  const Eigen::Matrix3d& R = motion.rotation;
+  const Eigen::Vector3d up = R.row(2).transpose();
+  const double surface_depth = surface_height - motion.position.z();
+  const bool disk = memory.params().spread > 0;
+  double volume = 0, deepest = 0, reach = 0;
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (const SurfaceElement& e : elements) {
+    const double depth = surface_depth - up.dot(e.center);
+    if (!(depth > 0)) continue;  // centre above the surface: nothing swept below it
+    const Eigen::Vector3d r = R * e.center;
+    const Eigen::Vector3d v = motion.linear_velocity + motion.angular_velocity.cross(r);
+    const double normal_speed = (R * e.normal).dot(v);
+    if (!(normal_speed > 0)) continue;  // trailing: separates from the grains
+    const Eigen::Vector3d p = motion.position + r;
+    if (!disk) {
+      memory.Deposit(state, p.x(), p.y(), depth, e.area, normal_speed, dt, time, id);
+      continue;
+    }
+    const double swept = e.area * normal_speed * dt;
+    volume += swept;
+    centroid += swept * p.head<2>();
+    deepest = std::max(deepest, depth);
+    reach = std::max(reach, r.head<2>().norm());
+  }
+  if (!disk || !(volume > 0)) return;
+  // The zone around the intruder that its motion disturbs: its own horizontal reach plus
+  // `spread` times its depth, centred on where it swept.
+  centroid /= volume;
+  memory.DepositDisk(state, centroid.x(), centroid.y(), reach + memory.params().spread * deepest,
+                     deepest, volume, time, id);
 }
 
 }  // namespace terradyn

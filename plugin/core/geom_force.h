@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "plugin/core/force_law.h"
+#include "plugin/core/medium_memory.h"
 #include "plugin/core/surface_elements.h"
 
 namespace terradyn {
@@ -53,6 +54,15 @@ double TriangleEffectiveDepth(double d0, double d1, double d2);
 bool LeadingShare(const SurfaceElement& e, const Eigen::Matrix3d& rotation,
                   const Eigen::Vector3d& velocity, Eigen::Vector3d* normal, double* share);
 
+// The medium memory an intruder reads (see medium_memory.h): the grid, its state, the time and
+// the intruder's id (its tagged body).
+struct MemoryView {
+  const MediumMemory* memory = nullptr;
+  const double* state = nullptr;
+  double time = 0;
+  int id = -1;
+};
+
 // Net wrench on a geom below a horizontal free surface at height surface_height. Allocates
 // nothing. The caller skips geoms wholly above the surface (bounding radius) before calling.
 //
@@ -62,10 +72,20 @@ bool LeadingShare(const SurfaceElement& e, const Eigen::Matrix3d& rotation,
 //
 // element_forces, when not null, holds elements.size() entries and receives each element's force
 // (N, world frame; zero unless the element is submerged and leading), for drawing.
+//
+// memory, when not null, scales each element's traction by the disturbance it reads there
+// (MediumMemory::Scale at the element's centre); null: the memoryless law, bit for bit.
 Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& motion,
                  double surface_height, const ForceLaw& law,
                  const Eigen::Vector3d& strain_velocity = Eigen::Vector3d::Zero(),
-                 double regularization_speed = 0, Eigen::Vector3d* element_forces = nullptr);
+                 double regularization_speed = 0, Eigen::Vector3d* element_forces = nullptr,
+                 const MemoryView* memory = nullptr);
+
+// Records in the memory (state of `memory`, written) the grains the geom's submerged, leading
+// elements sweep over dt: MediumMemory::Deposit at each element's centre. Allocates nothing.
+void GeomDeposit(const std::vector<SurfaceElement>& elements, const GeomMotion& motion,
+                 double surface_height, const MediumMemory& memory, double* state, double dt,
+                 double time, int id);
 
 }  // namespace terradyn
 

@@ -3,6 +3,7 @@ add_library(terradyn SHARED
   config.cc
   force_model.cc
   granular.cc
+  memory_config.cc
   register.cc
   visualize.cc)
 target_link_libraries(terradyn PUBLIC terradyn_core terradyn::mujoco)

@@ -13,6 +13,7 @@
 #include "plugin/core/static_support.h"
 #include "plugin/granular/config.h"
 #include "plugin/granular/force_model.h"
+#include "plugin/granular/memory_config.h"
 
 namespace terradyn {
 namespace {
@@ -24,6 +25,7 @@ const std::vector<const char*>& AllKeys() {
     std::vector<const char*> all = CommonKeys();
     all.insert(all.end(), ModelKeys().begin(), ModelKeys().end());
     all.insert(all.end(), DrawKeys().begin(), DrawKeys().end());
+    all.insert(all.end(), MemoryKeys().begin(), MemoryKeys().end());
     return all;
   }();
   return keys;
@@ -204,8 +206,11 @@ double MaxStressPerDepth(const ForceLaw& law) {
 
 int Granular::StateSize(const mjModel* m, int instance) {
   ConfigReader r(m, instance, kGranularPluginName);
-  if (!StaticSupportOn(r)) return 0;
-  return StaticSupport::kStatePerBody * CountTaggedBodies(m, instance);
+  const int per_body = (StaticSupportOn(r) ? StaticSupport::kStatePerBody : 0) +
+                       (DilatancyOn(r) ? ShearBand::kStatePerBody : 0);
+  const long long size = (per_body > 0 ? per_body * CountTaggedBodies(m, instance) : 0) +
+                         MediumMemory::kStatePerCell * MemoryCells(r);
+  return static_cast<int>(size);
 }
 
 std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int instance) {
@@ -253,6 +258,10 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
       !ReadDrawConfig(&r, &g->draw_)) {
     return fail();
   }
+  MemoryConfig memory;
+  if (!ReadMemoryConfig(&r, &memory)) return fail();
+  if (memory.memory) g->memory_ = std::make_unique<MediumMemory>(memory.params);
+  if (memory.dilatancy) g->band_ = std::make_unique<ShearBand>(memory.band);
 
   // Tagged geoms, grouped by body (std::set orders geom ids, and MuJoCo numbers a body's geoms
   // contiguously, so sorting by body keeps each body's geoms together).
@@ -312,12 +321,17 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
     if (g->draw_.forces) tg.element_forces.assign(tg.elements.size(), Eigen::Vector3d::Zero());
     g->geoms_.push_back(std::move(tg));
   }
+  // State layout: static support, shear bands (per tagged body), memory (per cell).
+  const int nbody = static_cast<int>(g->bodies_.size());
   g->state_adr_ = m->plugin_stateadr[instance];
-  if (g->support_ && m->plugin_statenum[instance] !=
-                         StaticSupport::kStatePerBody * static_cast<int>(g->bodies_.size())) {
+  g->band_adr_ = g->state_adr_ + (g->support_ ? StaticSupport::kStatePerBody * nbody : 0);
+  g->memory_adr_ = g->band_adr_ + (g->band_ ? ShearBand::kStatePerBody * nbody : 0);
+  const long long expected =
+      g->memory_adr_ - g->state_adr_ + (g->memory_ ? g->memory_->StateSize() : 0);
+  if (m->plugin_statenum[instance] != expected) {
     r.FailMessage("internal error: plugin state size " +
                   std::to_string(m->plugin_statenum[instance]) + " does not match " +
-                  std::to_string(g->bodies_.size()) + " tagged bodies");
+                  std::to_string(expected) + " (" + std::to_string(nbody) + " tagged bodies)");
     return fail();
   }
   g->jacobian_.assign(6 * static_cast<size_t>(m->nv), 0);
@@ -367,14 +381,61 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
 }
 
 void Granular::Reset(const mjModel* m, mjtNum* plugin_state, int instance) const {
-  if (!support_) return;
-  mjtNum* state = plugin_state + m->plugin_stateadr[instance];
+  (void)m;
+  (void)instance;
   for (size_t b = 0; b < bodies_.size(); ++b) {
-    support_->Reset(state + StaticSupport::kStatePerBody * b);
+    if (support_) support_->Reset(plugin_state + state_adr_ + StaticSupport::kStatePerBody * b);
+    if (band_) band_->Reset(plugin_state + band_adr_ + ShearBand::kStatePerBody * b);
+  }
+  if (memory_) memory_->Reset(plugin_state + memory_adr_);
+}
+
+void Granular::AdvanceMemory(const mjModel* m, mjData* d) {
+  using RowMatrix = Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>;
+  const double h = surface_height_, dt = m->opt.timestep;
+  for (size_t i = 0; i < geoms_.size(); ++i) {
+    const TaggedGeom& tg = geoms_[i];
+    const int g = tg.geom;
+    const Eigen::Map<const Eigen::Vector3d> pos(d->geom_xpos + 3 * g);
+    const double depth = h - (pos.z() - m->geom_rbound[g]);  // of its lowest possible point
+    if (band_ && (i == 0 || geoms_[i - 1].body != tg.body)) {
+      // Once per body (its geoms are contiguous): its travel through the grains and its deepest
+      // point, while any of its elements touched the grains.
+      double* u = d->plugin_state + band_adr_ + ShearBand::kStatePerBody * tg.body_slot;
+      bool active = false;
+      for (size_t k = i; k < geoms_.size() && geoms_[k].body == tg.body; ++k) {
+        active = active || geoms_[k].wrench.active_elements > 0;
+      }
+      if (active) {
+        double deepest = 0;
+        for (size_t k = i; k < geoms_.size() && geoms_[k].body == tg.body; ++k) {
+          const mjtNum* xmat = d->geom_xmat + 9 * geoms_[k].geom;
+          const double reach = std::abs(xmat[6]) * geoms_[k].extent.x() +
+                               std::abs(xmat[7]) * geoms_[k].extent.y() +
+                               std::abs(xmat[8]) * geoms_[k].extent.z();
+          deepest = std::max(deepest, h - (d->geom_xpos[3 * geoms_[k].geom + 2] - reach));
+        }
+        mjtNum vel[6];
+        mj_objectVelocity(m, d, mjOBJ_XBODY, tg.body, vel, 0);
+        band_->Advance(u, mju_norm3(vel + 3) * dt, deepest);
+      }
+    }
+    if (!memory_ || !(depth > 0)) continue;
+    GeomMotion motion;
+    motion.position = pos;
+    motion.rotation = Eigen::Map<const RowMatrix>(d->geom_xmat + 9 * g);
+    mjtNum vel[6];
+    mj_objectVelocity(m, d, mjOBJ_GEOM, g, vel, 0);
+    motion.angular_velocity = Eigen::Map<const Eigen::Vector3d>(vel);
+    motion.linear_velocity = Eigen::Map<const Eigen::Vector3d>(vel + 3);
+    if (!motion.linear_velocity.allFinite() || !motion.angular_velocity.allFinite()) continue;
+    GeomDeposit(tg.elements, motion, h, *memory_, d->plugin_state + memory_adr_, dt, d->time,
+                tg.body_slot);
   }
 }
 
 void Granular::Advance(const mjModel* m, mjData* d) {
+  if (memory_ || band_) AdvanceMemory(m, d);
   if (!support_) return;
   size_t i = 0;
   for (size_t slot = 0; slot < bodies_.size(); ++slot) {
@@ -457,8 +518,20 @@ void Granular::Compute(const mjModel* m, mjData* d) {
         support_->Read(d->plugin_state + state_adr_ + StaticSupport::kStatePerBody * tg.body_slot,
                        &strain_velocity, &onset_speed);
       }
+      MemoryView view;
+      if (memory_) {
+        view = {memory_.get(), d->plugin_state + memory_adr_, d->time, tg.body_slot};
+      }
       tg.wrench = GeomForce(tg.elements, motion, h, *law_, strain_velocity, onset_speed,
-                            tg.element_forces.empty() ? nullptr : tg.element_forces.data());
+                            tg.element_forces.empty() ? nullptr : tg.element_forces.data(),
+                            memory_ ? &view : nullptr);
+      if (band_) {
+        // Dilatancy: the shear band's load cycle scales the body's force (mean unchanged).
+        const double f =
+            band_->Factor(d->plugin_state + band_adr_ + ShearBand::kStatePerBody * tg.body_slot);
+        tg.wrench.force *= f;
+        tg.wrench.torque *= f;
+      }
       if (tg.wrench.active_elements == 0) continue;
       any = true;
       force += tg.wrench.force;

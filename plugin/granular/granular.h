@@ -17,6 +17,8 @@
 
 #include "plugin/core/force_law.h"
 #include "plugin/core/geom_force.h"
+#include "plugin/core/medium_memory.h"
+#include "plugin/core/shear_band.h"
 #include "plugin/core/static_support.h"
 #include "plugin/core/surface_elements.h"
 #include "plugin/granular/visualize.h"
@@ -61,7 +63,8 @@ class Granular {
   // Writes the initial plugin state (unstrained grains).
   void Reset(const mjModel* m, mjtNum* plugin_state, int instance) const;
 
-  // mjtNums of plugin state the instance needs (static support: 5 per tagged body).
+  // mjtNums of plugin state the instance needs, in this order: static support (5 per tagged
+  // body), the shear bands of dilatancy (1 per tagged body), the medium memory (6 per cell).
   static int StateSize(const mjModel* m, int instance);
 
   // Adds this instance's drawing to scn (mjpPlugin.visualize; see visualize.h). Not const: it
@@ -86,11 +89,18 @@ class Granular {
   double stable_timestep() const { return stable_timestep_; }
   int stable_body() const { return stable_body_; }
   const DrawConfig& draw() const { return draw_; }
+  // Medium memory and dilatancy (null when off), and where their state starts in plugin_state.
+  const MediumMemory* memory() const { return memory_.get(); }
+  const ShearBand* shear_band() const { return band_.get(); }
+  int memory_state_adr() const { return memory_adr_; }
+  int band_state_adr() const { return band_adr_; }
   // Geoms the drawing could not add because the scene was full (scn->maxgeom), in all frames.
   long long dropped_geoms() const { return dropped_geoms_; }
 
  private:
   Granular() = default;
+  // Advance's part for the memory's deposits and the shear bands' loading.
+  void AdvanceMemory(const mjModel* m, mjData* d);
 
   std::string name_;
   std::string model_;
@@ -100,8 +110,11 @@ class Granular {
   std::vector<int> bodies_;                 // the tagged bodies, in the order of geoms_
   std::vector<double> reach_;               // per tagged body, for static support (m)
   std::unique_ptr<StaticSupport> support_;  // null when static_support is false
-  int state_adr_ = 0;
-  std::vector<mjtNum> jacobian_, solved_;  // 6 x nv each, for Advance
+  std::unique_ptr<MediumMemory> memory_;    // null when memory is false
+  std::unique_ptr<ShearBand> band_;         // null when dilatancy is false
+  int state_adr_ = 0;                       // static support's state in plugin_state
+  int band_adr_ = 0, memory_adr_ = 0;       // the shear bands' and the memory's
+  std::vector<mjtNum> jacobian_, solved_;   // 6 x nv each, for Advance
   bool warned_nonfinite_ = false;
   DrawConfig draw_;
   long long dropped_geoms_ = 0;

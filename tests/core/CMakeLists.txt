@@ -2,6 +2,7 @@
 add_executable(core_test
   geom_force_test.cc
   medium_test.cc
+  memory_test.cc
   static_support_test.cc
   surface_elements_test.cc
   yield_law_test.cc)

@@ -1,0 +1,120 @@
+#include "plugin/core/medium_memory.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace terradyn {
+
+MediumMemory::MediumMemory(const MemoryParams& params)
+    : p_(params),
+      nx_(static_cast<int>(CellsAlong(params.x_min, params.x_max, params.cell))),
+      ny_(static_cast<int>(CellsAlong(params.y_min, params.y_max, params.cell))) {}
+
+long long MediumMemory::CellsAlong(double lo, double hi, double cell) {
+  return std::max(1LL, static_cast<long long>(std::ceil((hi - lo) / cell - 1e-9)));
+}
+
+void MediumMemory::Reset(double* state) const {
+  for (long long c = 0; c < cells(); ++c) {
+    double* s = state + kStatePerCell * c;
+    s[0] = 0;   // D
+    s[1] = 0;   // T
+    s[2] = 0;   // z
+    s[3] = -1;  // b: nobody
+    s[4] = 0;   // D0
+    s[5] = 0;   // z0
+  }
+}
+
+long long MediumMemory::CellAt(double x, double y) const {
+  const double fx = (x - p_.x_min) / p_.cell, fy = (y - p_.y_min) / p_.cell;
+  if (!(fx >= 0 && fy >= 0 && fx < nx_ && fy < ny_)) return -1;
+  return static_cast<long long>(fy) * nx_ + static_cast<long long>(fx);
+}
+
+double MediumMemory::Relaxed(double value, double elapsed) const {
+  if (!(value > 0) || std::isinf(p_.relax_time)) return value;
+  return value * std::exp(-std::max(0.0, elapsed) / p_.relax_time);
+}
+
+double MediumMemory::Disturbance(const double* state, long long cell, double time) const {
+  const double* s = state + kStatePerCell * cell;
+  return Relaxed(s[0], time - s[1]);
+}
+
+double MediumMemory::Scale(const double* state, double x, double y, double depth, double time,
+                           int id) const {
+  const long long c = CellAt(x, y);
+  if (c < 0) return 1;
+  const double* s = state + kStatePerCell * c;
+  const bool own_visit = static_cast<int>(s[3]) == id && time - s[1] < p_.hold;
+  const double d = own_visit ? s[4] : s[0];
+  if (!(d > 0)) return 1;
+  const double z = own_visit ? s[5] : s[2];
+  const double fade = 0.5 * p_.cell;
+  const double below = std::clamp((z - depth) / fade + 0.5, 0.0, 1.0);
+  const double w = Relaxed(d, time - s[1]) * below;
+  return 1 - w * (1 - p_.loosened_ratio);
+}
+
+void MediumMemory::AddTo(double* state, long long c, double depth, double amount, double time,
+                         int id) const {
+  double* s = state + kStatePerCell * c;
+  const double elapsed = time - s[1];
+  const bool same_visit = static_cast<int>(s[3]) == id && elapsed < p_.hold;
+  s[0] = Relaxed(s[0], elapsed);
+  if (same_visit) {
+    s[4] = Relaxed(s[4], elapsed);
+  } else {  // a new visit: remember the cell as this intruder found it
+    s[3] = id;
+    s[4] = s[0];
+    s[5] = s[2];
+  }
+  s[0] = std::min(1.0, s[0] + amount);
+  s[1] = time;
+  s[2] = std::max(s[2], depth);
+}
+
+void MediumMemory::Deposit(double* state, double x, double y, double depth, double area,
+                           double normal_speed, double dt, double time, int id) const {
+  const long long c = CellAt(x, y);
+  if (c < 0 || !(depth > 0) || !(normal_speed > 0)) return;
+  const double column = p_.cell * p_.cell * std::max(depth, p_.cell);
+  AddTo(state, c, depth, p_.gain * area * normal_speed * dt / column, time, id);
+}
+
+void MediumMemory::DepositDisk(double* state, double x, double y, double radius, double depth,
+                               double volume, double time, int id) const {
+  if (!(depth > 0) || !(volume > 0)) return;
+  // Cell index range of the disk's bounding box, clipped to the grid.
+  const auto index = [this](double v, double lo, int n) {
+    return std::clamp(static_cast<long long>(std::floor((v - lo) / p_.cell)), 0LL,
+                      static_cast<long long>(n) - 1);
+  };
+  const long long i0 = index(x - radius, p_.x_min, nx_), i1 = index(x + radius, p_.x_min, nx_);
+  const long long j0 = index(y - radius, p_.y_min, ny_), j1 = index(y + radius, p_.y_min, ny_);
+  const double r2 = radius * radius;
+  const auto inside = [&](long long i, long long j) {
+    const double cx = p_.x_min + (static_cast<double>(i) + 0.5) * p_.cell - x;
+    const double cy = p_.y_min + (static_cast<double>(j) + 0.5) * p_.cell - y;
+    return cx * cx + cy * cy <= r2;
+  };
+  long long n = 0;
+  for (long long j = j0; j <= j1; ++j) {
+    for (long long i = i0; i <= i1; ++i) n += inside(i, j) ? 1 : 0;
+  }
+  const long long centre = CellAt(x, y);
+  if (n == 0) {
+    if (centre >= 0) Deposit(state, x, y, depth, volume, 1, 1, time, id);
+    return;
+  }
+  const double amount =
+      p_.gain * volume / (static_cast<double>(n) * p_.cell * p_.cell * std::max(depth, p_.cell));
+  for (long long j = j0; j <= j1; ++j) {
+    for (long long i = i0; i <= i1; ++i) {
+      if (inside(i, j)) AddTo(state, j * nx_ + i, depth, amount, time, id);
+    }
+  }
+}
+
+}  // namespace terradyn

@@ -1,0 +1,22 @@
+#include "plugin/core/shear_band.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace terradyn {
+
+ShearBand::ShearBand(const ShearBandParams& params)
+    : p_(params),
+      amplitude_(
+          params.phi > params.phi_c
+              ? std::min(params.max_amplitude, params.amplitude_gain * (params.phi - params.phi_c))
+              : 0) {}
+
+void ShearBand::Advance(double* state, double travel, double depth) const {
+  if (amplitude_ == 0 || !(depth > 0) || !(travel > 0)) return;
+  double u = state[0] + travel / (p_.period_per_depth * depth);
+  u -= std::floor(u);
+  state[0] = u;
+}
+
+}  // namespace terradyn

@@ -1,0 +1,164 @@
+#include "plugin/granular/memory_config.h"
+
+#include <algorithm>
+#include <limits>
+#include <string>
+
+#include "plugin/core/medium.h"
+
+namespace terradyn {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+const char* kExtentAccepted =
+    "four numbers 'x_min x_max y_min y_max' in m, x_max > x_min, "
+    "y_max > y_min";
+
+// "x_min x_max y_min y_max"; false if it does not parse as such.
+bool ParseExtent(const std::string& text, MemoryParams* p) {
+  std::vector<double> v;
+  for (const std::string& item : SplitNames(text)) {
+    double x;
+    if (!ParseNumber(item, &x)) return false;
+    v.push_back(x);
+  }
+  if (v.size() != 4 || !(v[1] > v[0]) || !(v[3] > v[2])) return false;
+  p->x_min = v[0];
+  p->x_max = v[1];
+  p->y_min = v[2];
+  p->y_max = v[3];
+  return true;
+}
+
+bool ReadBool(ConfigReader* r, const char* key, bool* out) {
+  const std::string text = r->Text(key);
+  if (!text.empty() && text != "true" && text != "false") {
+    return r->Fail(key, text, "true or false", "not a boolean");
+  }
+  *out = text == "true";
+  return true;
+}
+
+// Keys that only mean something when `flag` is true.
+bool RefuseUnused(ConfigReader* r, const char* flag, const std::vector<const char*>& keys) {
+  for (const char* key : keys) {
+    if (r->Has(key)) {
+      return r->Fail(key, r->Text(key), std::string(key) + " only with " + flag + " true",
+                     "not used");
+    }
+  }
+  return true;
+}
+
+// The medium's preset and phi (validated by ReadForceModel); false with a message when the
+// preset has one packing state, since both features work through phi.
+bool PresetWithPhi(ConfigReader* r, const char* flag, const MediumPreset** preset, double* phi) {
+  *preset = FindMediumPreset(r->Text("medium"));
+  if (!*preset || !(*preset)->phi_dependent) {
+    std::string dependent;
+    for (const MediumPreset& p : MediumPresets()) {
+      if (p.phi_dependent) dependent += (dependent.empty() ? "" : ", ") + std::string(p.name);
+    }
+    return r->Fail(flag, "true",
+                   "a medium whose coefficients depend on phi (" + dependent + "); medium '" +
+                       r->Text("medium") + "' has one packing state",
+                   "not available");
+  }
+  return ParseNumber(r->Text("phi"), phi);
+}
+
+}  // namespace
+
+const std::vector<const char*>& MemoryKeys() {
+  static const std::vector<const char*> keys = {
+      "memory",      "memory_extent",     "memory_cell",         "memory_loosening",
+      "memory_gain", "memory_relax_time", "memory_hold",         "memory_spread",
+      "dilatancy",   "critical_phi",      "dilatancy_amplitude", "dilatancy_period"};
+  return keys;
+}
+
+long long MemoryCells(const ConfigReader& r) {
+  if (r.Text("memory") != "true") return 0;
+  MemoryParams p;
+  double cell = kDefaultMemoryCell;
+  if (!ParseExtent(r.Text("memory_extent"), &p)) return 0;
+  if (r.Has("memory_cell") && (!ParseNumber(r.Text("memory_cell"), &cell) || !(cell > 0))) {
+    return 0;
+  }
+  const long long n = MediumMemory::CellsAlong(p.x_min, p.x_max, cell) *
+                      MediumMemory::CellsAlong(p.y_min, p.y_max, cell);
+  return n <= kMaxMemoryCells ? n : 0;
+}
+
+bool DilatancyOn(const ConfigReader& r) { return r.Text("dilatancy") == "true"; }
+
+bool ReadMemoryConfig(ConfigReader* r, MemoryConfig* out) {
+  if (!ReadBool(r, "memory", &out->memory) || !ReadBool(r, "dilatancy", &out->dilatancy)) {
+    return false;
+  }
+  const MediumPreset* preset = nullptr;
+  double phi = 0;
+  if (!out->memory) {
+    if (!RefuseUnused(r, "memory",
+                      {"memory_extent", "memory_cell", "memory_loosening", "memory_gain",
+                       "memory_relax_time", "memory_hold", "memory_spread"})) {
+      return false;
+    }
+  } else {
+    if (!PresetWithPhi(r, "memory", &preset, &phi)) return false;
+    MemoryParams& p = out->params;
+    const std::string extent = r->Text("memory_extent");
+    if (extent.empty()) return r->Fail("memory_extent", "", kExtentAccepted, "missing");
+    if (!ParseExtent(extent, &p)) return r->Fail("memory_extent", extent, kExtentAccepted);
+    if (!r->Number("memory_cell", kDefaultMemoryCell, 0, kInf, true, "a length > 0 in m",
+                   &p.cell)) {
+      return false;
+    }
+    const long long cells = MediumMemory::CellsAlong(p.x_min, p.x_max, p.cell) *
+                            MediumMemory::CellsAlong(p.y_min, p.y_max, p.cell);
+    if (cells > kMaxMemoryCells) {
+      return r->Fail("memory_cell", r->Text("memory_cell"),
+                     "a cell size giving at most " + std::to_string(kMaxMemoryCells) +
+                         " cells over memory_extent",
+                     "too fine (" + std::to_string(cells) + " cells)");
+    }
+    // The loosened grains' traction relative to fresh ones, through the preset's phi dependence
+    // at phi - memory_loosening (linear in phi; below the preset's range its straight line
+    // extended [assumed], and no less than zero: grains that loose carry nothing).
+    double loosening;
+    if (!r->Number("memory_loosening", kDefaultMemoryLoosening, 0, phi, true,
+                   "a volume fraction > 0 (lost by fully disturbed grains), at most the bed's phi",
+                   &loosening)) {
+      return false;
+    }
+    const double fresh = YieldCoefficientsAt(*preset, phi).alpha_p;
+    p.loosened_ratio = std::max(0.0, YieldCoefficientsAt(*preset, phi - loosening).alpha_p) / fresh;
+    if (!r->Number("memory_gain", kDefaultMemoryGain, 0, kInf, true, "a number > 0", &p.gain) ||
+        !r->Number("memory_relax_time", kDefaultMemoryRelaxTime, 0, kInf, true, "a time > 0 in s",
+                   &p.relax_time) ||
+        !r->Number("memory_hold", kDefaultMemoryHold, 0, kInf, false, "a time >= 0 in s",
+                   &p.hold) ||
+        !r->Number("memory_spread", kDefaultMemorySpread, 0, kInf, false,
+                   "a number >= 0 (radius of the disturbed zone per depth; 0: swept cells only)",
+                   &p.spread)) {
+      return false;
+    }
+  }
+  if (!out->dilatancy) {
+    return RefuseUnused(r, "dilatancy",
+                        {"critical_phi", "dilatancy_amplitude", "dilatancy_period"});
+  }
+  if (!PresetWithPhi(r, "dilatancy", &preset, &phi)) return false;
+  ShearBandParams& b = out->band;
+  b.phi = phi;
+  return r->Number("critical_phi", kDefaultCriticalPhi, 0, 1, true, "a volume fraction in (0, 1)",
+                   &b.phi_c) &&
+         r->Number("dilatancy_amplitude", kDefaultDilatancyAmplitude, 0, kInf, false,
+                   "a number >= 0 (relative amplitude per unit phi - critical_phi)",
+                   &b.amplitude_gain) &&
+         r->Number("dilatancy_period", kDefaultDilatancyPeriod, 0, kInf, true,
+                   "a number > 0 (period's displacement per intruder depth)", &b.period_per_depth);
+}
+
+}  // namespace terradyn

@@ -1,0 +1,53 @@
+// The keys of medium memory (memory, memory_*) and of drag oscillations above the critical
+// packing (dilatancy, critical_phi, dilatancy_*): reading and validating them. See
+// plugin/core/medium_memory.h and plugin/core/shear_band.h for the physics, README.md beside this
+// file for the keys.
+
+#ifndef TERRADYN_PLUGIN_GRANULAR_MEMORY_CONFIG_H_
+#define TERRADYN_PLUGIN_GRANULAR_MEMORY_CONFIG_H_
+
+#include <vector>
+
+#include "plugin/core/medium_memory.h"
+#include "plugin/core/shear_band.h"
+#include "plugin/granular/config.h"
+
+namespace terradyn {
+
+// Defaults of the keys (justified in plugin/granular/README.md).
+inline constexpr double kDefaultMemoryCell = 0.01;  // m
+// Volume fraction lost by fully disturbed grains [assumed; see README.md beside this file].
+inline constexpr double kDefaultMemoryLoosening = 0.06;
+inline constexpr double kDefaultMemoryRelaxTime = 0.2;  // s [assumed; README.md]
+inline constexpr double kDefaultMemoryGain = 1;
+inline constexpr double kDefaultMemoryHold = 0.05;  // s
+inline constexpr double kDefaultMemorySpread = 1;   // [assumed; README.md]
+// Onset of dilatancy for poppy seeds: "phi_c ~ 0.60" (seed paper, Fig. 1D; Gravish 2010 measured
+// 0.605 for glass beads).
+inline constexpr double kDefaultCriticalPhi = 0.60;
+inline constexpr double kDefaultDilatancyAmplitude = 20;  // per unit phi - phi_c [assumed]
+inline constexpr double kDefaultDilatancyPeriod = 1;      // displacement per depth [assumed]
+// Refuse memory grids with more cells than this (state size).
+inline constexpr long long kMaxMemoryCells = 4000000;
+
+struct MemoryConfig {
+  bool memory = false;
+  MemoryParams params;
+  bool dilatancy = false;
+  ShearBandParams band;
+};
+
+const std::vector<const char*>& MemoryKeys();
+
+// Reads and validates the keys (after ReadForceModel has validated medium and phi). On failure
+// records the error in *r and returns false.
+bool ReadMemoryConfig(ConfigReader* r, MemoryConfig* out);
+
+// For the state size, before validation: the memory grid's cells (0 when memory is off or its
+// keys do not parse; Create then fails), and whether dilatancy is on.
+long long MemoryCells(const ConfigReader& r);
+bool DilatancyOn(const ConfigReader& r);
+
+}  // namespace terradyn
+
+#endif  // TERRADYN_PLUGIN_GRANULAR_MEMORY_CONFIG_H_
