@@ -1,0 +1,308 @@
+#include "apps/swimmer/swimmer_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "apps/common/app.h"
+#include "apps/common/wedge.h"
+#include "plugin/core/medium.h"
+
+namespace terradyn::swimmer {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string Str(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
+// Arc-length amplitude ratio of the serpenoid with tangent amplitude theta0: (A / lambda_x) and
+// lambda_x / lambda_s, by the midpoint rule over one wavelength.
+void Serpenoid(double theta0, double* a_over_lambda, double* mean_cos) {
+  constexpr int kSteps = 4000;
+  double x = 0, y = 0, ymin = 0, ymax = 0;
+  for (int i = 0; i < kSteps; ++i) {
+    const double th = theta0 * std::sin(2 * kPi * (i + 0.5) / kSteps);
+    x += std::cos(th) / kSteps;
+    y += std::sin(th) / kSteps;
+    ymin = std::min(ymin, y);
+    ymax = std::max(ymax, y);
+  }
+  *mean_cos = x;
+  *a_over_lambda = (ymax - ymin) / 2 / x;
+}
+
+double Theta(const SwimmerParams& /*p*/, const Wave& w, double s, double t) {
+  return w.theta0 * std::sin(2 * kPi * (s / w.lambda_s - w.frequency * t));
+}
+
+double ThetaRate(const SwimmerParams& p, const Wave& w, double s, double t) {
+  (void)p;
+  return -2 * kPi * w.frequency * w.theta0 * std::cos(2 * kPi * (s / w.lambda_s - w.frequency * t));
+}
+
+std::string TubeMesh(double length, double width, double height) {
+  std::ostringstream v, f;
+  v.precision(12);
+  for (double x : {length / 2, -length / 2}) {
+    const double corners[4][2] = {{-width / 2, -height / 2},
+                                  {width / 2, -height / 2},
+                                  {width / 2, height / 2},
+                                  {-width / 2, height / 2}};
+    for (const auto& c : corners) v << x << ' ' << c[0] << ' ' << c[1] << "  ";
+  }
+  // Four walls, wound outward: corner k at the front (x = +L/2) is k, at the back 4 + k.
+  for (int k = 0; k < 4; ++k) {
+    const int a = k, b = (k + 1) % 4;
+    f << a << ' ' << 4 + b << ' ' << b << "  " << a << ' ' << 4 + a << ' ' << 4 + b << "  ";
+  }
+  return "<mesh name=\"tube\" inertia=\"shell\" vertex=\"" + v.str() + "\" face=\"" + f.str() +
+         "\"/>";
+}
+
+}  // namespace
+
+std::string CheckParams(const SwimmerParams& p) {
+  const auto bad = [](const std::string& key, double v, const std::string& accepted) {
+    return key + " = " + Str(v) + "; accepted: " + accepted;
+  };
+  if (p.segments < 2 || p.segments > 40) return bad("segments", p.segments, "2 to 40");
+  if (!(p.length > 0)) return bad("length", p.length, "> 0");
+  if (!(p.width > 0)) return bad("width", p.width, "> 0");
+  if (!(p.height > 0)) return bad("height", p.height, "> 0");
+  if (!(p.mass > 0)) return bad("mass", p.mass, "> 0");
+  if (!(p.depth > p.height / 2)) return bad("depth", p.depth, "> half the height (buried)");
+  if (!(p.waves > 0) || p.waves > 5) return bad("waves", p.waves, "(0, 5]");
+  if (!(p.amplitude > 0) || p.amplitude > 0.35) return bad("amplitude", p.amplitude, "(0, 0.35]");
+  if (!(p.frequency > 0) || p.frequency > 10) return bad("frequency", p.frequency, "(0, 10] Hz");
+  if (p.head_alpha != 0 && !(p.head_alpha >= 5 && p.head_alpha <= 175)) {
+    return bad("head-alpha", p.head_alpha, "0 (flat head) or [5, 175] deg");
+  }
+  if (!(p.kp > 0)) return bad("kp", p.kp, "> 0");
+  if (!(p.kv >= 0)) return bad("kv", p.kv, ">= 0");
+  if (!(p.timestep > 0) || p.timestep > 0.01) return bad("timestep", p.timestep, "(0, 0.01] s");
+  if (p.model != "yield" && p.model != "rft" && p.model != "rft3d") {
+    return "model = '" + p.model + "'; accepted: yield, rft, rft3d";
+  }
+  const MediumPreset* medium = FindMediumPreset(p.medium);
+  if (!medium) return "medium = '" + p.medium + "'; accepted: " + MediumPresetNames();
+  return "";
+}
+
+Wave MakeWave(const SwimmerParams& p) {
+  Wave w;
+  w.lambda_s = p.length / p.waves;
+  w.frequency = p.frequency;
+  // A / lambda_x rises monotonically with theta0 over (0, 1.5) (0.35 at about 1.3 rad).
+  double lo = 0, hi = 1.5, ratio = 0, mean_cos = 1;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = (lo + hi) / 2;
+    Serpenoid(mid, &ratio, &mean_cos);
+    (ratio < p.amplitude ? lo : hi) = mid;
+  }
+  w.theta0 = (lo + hi) / 2;
+  Serpenoid(w.theta0, &ratio, &mean_cos);
+  w.lambda_x = w.lambda_s * mean_cos;
+  return w;
+}
+
+double JointAngle(const SwimmerParams& p, const Wave& w, int joint, double t) {
+  const double l = p.length / p.segments;
+  return Theta(p, w, (joint + 0.5) * l, t) - Theta(p, w, (joint - 0.5) * l, t);
+}
+
+double JointRate(const SwimmerParams& p, const Wave& w, int joint, double t) {
+  const double l = p.length / p.segments;
+  return ThetaRate(p, w, (joint + 0.5) * l, t) - ThetaRate(p, w, (joint - 0.5) * l, t);
+}
+
+std::string SwimmerScene(const SwimmerParams& p) {
+  const int n = p.segments;
+  const double l = p.length / n, w = p.width, h = p.height, m = p.mass / n;
+  app::SceneParts parts;
+  parts.option = "<option timestep=\"" + Str(p.timestep) + "\" integrator=\"implicitfast\"/>";
+  parts.config = {{"model", p.model},
+                  {"medium", p.medium},
+                  {"element_size", Str(p.element_size)},
+                  {"regularization_speed", Str(p.regularization_speed)}};
+  for (const auto& kv : p.extra) parts.config.push_back(kv);
+  parts.bed_rgba = "0.62 0.56 0.45 0.35";
+  parts.visual = "<global azimuth=\"150\" elevation=\"-35\" offwidth=\"1280\" offheight=\"720\"/>";
+  parts.assets = TubeMesh(l, w, h);
+  app::Wedge wedge;
+  if (p.head_alpha != 0) {
+    wedge.alpha_deg = p.head_alpha;
+    wedge.height = h;
+    wedge.width = w;
+    wedge.tail = h;
+    parts.assets += app::WedgeMesh("wedge", wedge);
+  }
+  const std::string inertial = "<inertial pos=\"" + Str(-l / 2) + " 0 0\" mass=\"" + Str(m) +
+                               "\" diaginertia=\"" + Str(m * (w * w + h * h) / 12) + " " +
+                               Str(m * (l * l + h * h) / 12) + " " + Str(m * (l * l + w * w) / 12) +
+                               "\"/>";
+  const std::string geom_attr = " contype=\"0\" conaffinity=\"0\" mass=\"0\" ";
+  std::ostringstream x;
+  x.precision(12);
+  for (int i = 0; i < n; ++i) {
+    x << "<body name=\"seg" << i << "\" pos=\"" << (i == 0 ? 0.0 : -l) << " 0 "
+      << (i == 0 ? -p.depth : 0.0) << "\"><plugin instance=\"bed\"/>";
+    if (i == 0) {
+      x << "<freejoint name=\"root\"/>";
+    } else {
+      x << "<joint name=\"j" << i << "\" type=\"hinge\" axis=\"0 0 1\"/>";
+    }
+    x << inertial;
+    const char* rgba = i == 0 ? "0.85 0.35 0.2 1" : (i % 2 ? "0.15 0.45 1 1" : "0.3 0.6 1 1");
+    if (i == 0 && p.head_alpha == 0) {
+      x << "<geom name=\"seg0\" type=\"box\" size=\"" << l / 2 << ' ' << w / 2 << ' ' << h / 2
+        << "\" pos=\"" << -l / 2 << " 0 0\"" << geom_attr << "rgba=\"" << rgba << "\"/>";
+    } else {
+      x << "<geom name=\"seg" << i << "\" type=\"mesh\" mesh=\"tube\" pos=\"" << -l / 2 << " 0 0\""
+        << geom_attr << "rgba=\"" << rgba << "\"/>";
+    }
+    if (i == 0 && p.head_alpha != 0) {
+      // The wedge's lower leading edge at the head's front lower edge.
+      const Eigen::Vector3d c = app::WedgeCentroid(wedge);
+      x << "<geom name=\"head_wedge\" type=\"mesh\" mesh=\"wedge\" pos=\"" << c.x() << " 0 "
+        << c.z() - h / 2 << "\"" << geom_attr << "rgba=\"" << rgba << "\"/>";
+    }
+  }
+  for (int i = 0; i < n; ++i) x << "</body>";
+  parts.worldbody = x.str();
+  std::ostringstream a;
+  a.precision(12);
+  for (int j = 1; j < n; ++j) {
+    a << "<position name=\"p" << j << "\" joint=\"j" << j << "\" kp=\"" << p.kp << "\"/>";
+  }
+  for (int j = 1; j < n; ++j) {
+    a << "<velocity name=\"v" << j << "\" joint=\"j" << j << "\" kv=\"" << p.kv << "\"/>";
+  }
+  parts.actuators = a.str();
+  std::string xml = app::GranularScene(parts);
+  const std::string from = "<mujoco model=\"generated\">";
+  const size_t at = xml.find(from);
+  if (at != std::string::npos) {
+    xml.replace(at, from.size(),
+                "<mujoco model=\"sand-swimming robot, " + std::to_string(n) + " segments\">");
+  }
+  return xml;
+}
+
+SwimResult SwimModel(const mjModel* m, const SwimmerParams& p, const SwimSettings& s,
+                     const std::function<void(const mjModel*, mjData*)>& after_step) {
+  SwimResult r;
+  const int n = p.segments;
+  const double l = p.length / n;
+  const Wave w = MakeWave(p);
+  r.wave_speed = w.SpeedAlongAxis();
+  mjData* d = mj_makeData(m);
+  std::vector<int> qadr(n, -1), vadr(n, -1), body(n, -1);
+  for (int i = 0; i < n; ++i) {
+    body[i] = mj_name2id(m, mjOBJ_BODY, ("seg" + std::to_string(i)).c_str());
+    if (i > 0) {
+      const int j = mj_name2id(m, mjOBJ_JOINT, ("j" + std::to_string(i)).c_str());
+      qadr[i] = m->jnt_qposadr[j];
+      vadr[i] = m->jnt_dofadr[j];
+    }
+  }
+  // The commanded shape at t = 0, its mean axis along +x: head yaw = theta(head) - mean theta.
+  double mean_theta = 0;
+  for (int i = 0; i < n; ++i) mean_theta += Theta(p, w, (i + 0.5) * l, 0) / n;
+  const double yaw = Theta(p, w, 0.5 * l, 0) - mean_theta;
+  d->qpos[3] = std::cos(yaw / 2);
+  d->qpos[6] = std::sin(yaw / 2);
+  for (int j = 1; j < n; ++j) {
+    d->qpos[qadr[j]] = JointAngle(p, w, j, 0);
+    d->qvel[vadr[j]] = JointRate(p, w, j, 0);
+    r.joint_amplitude = std::max(r.joint_amplitude, 2 * w.theta0 * std::sin(kPi * l / w.lambda_s));
+  }
+  const double period = 1 / p.frequency;
+  const long start = std::lround(s.startup_cycles * period / m->opt.timestep);
+  const long steps = start + std::lround(s.measure_cycles * period / m->opt.timestep);
+  const long every =
+      s.sample_every > 0 ? std::max(1L, std::lround(s.sample_every / m->opt.timestep)) : 0;
+  mj_forward(m, d);
+  double com0[3] = {0, 0, 0}, err2 = 0, axis[2] = {0, 0};
+  long nerr = 0;
+  const auto sample = [&]() {
+    Sample q;
+    q.time = d->time;
+    const double* R = d->xmat + 9 * body[n - 1];
+    for (int k = 0; k < 3; ++k) {
+      q.head[k] = d->xpos[3 * body[0] + k];
+      q.tail[k] = d->xpos[3 * body[n - 1] + k] - l * R[3 * k];
+      q.com[k] = d->subtree_com[3 * body[0] + k];
+    }
+    q.pitch_deg = std::asin(std::clamp(d->xmat[9 * body[0] + 6], -1.0, 1.0)) * 180 / kPi;
+    r.trace.push_back(q);
+  };
+  if (every) sample();
+  for (long i = 1; i <= steps; ++i) {
+    const double t = d->time;
+    for (int j = 1; j < n; ++j) {
+      d->ctrl[j - 1] = JointAngle(p, w, j, t);
+      d->ctrl[n - 1 + j - 1] = JointRate(p, w, j, t);
+    }
+    mj_step(m, d);
+    if (after_step) after_step(m, d);
+    bool finite = true;
+    for (int k = 0; k < m->nq; ++k) finite = finite && std::isfinite(d->qpos[k]);
+    if (!finite) {
+      r.finite = false;
+      break;
+    }
+    if (i == start) {
+      mj_forward(m, d);
+      for (int k = 0; k < 3; ++k) com0[k] = d->subtree_com[3 * body[0] + k];
+    }
+    if (i > start) {
+      // The body's axis, tail to head, averaged over the measured cycles.
+      const double* R = d->xmat + 9 * body[n - 1];
+      const double ax = d->xpos[3 * body[0]] - (d->xpos[3 * body[n - 1]] - l * R[0]);
+      const double ay = d->xpos[3 * body[0] + 1] - (d->xpos[3 * body[n - 1] + 1] - l * R[3]);
+      const double norm = std::hypot(ax, ay);
+      if (norm > 0) axis[0] += ax / norm, axis[1] += ay / norm;
+      for (int j = 1; j < n; ++j) {
+        const double e = d->qpos[qadr[j]] - JointAngle(p, w, j, d->time);
+        err2 += e * e;
+        ++nerr;
+      }
+    }
+    if (every && i % every == 0) sample();
+  }
+  if (r.finite) {
+    mj_forward(m, d);
+    const double T = s.measure_cycles * period;
+    const double* com = d->subtree_com + 3 * body[0];
+    const double norm = std::hypot(axis[0], axis[1]);
+    const double ex = norm > 0 ? axis[0] / norm : 1, ey = norm > 0 ? axis[1] / norm : 0;
+    const double dx = com[0] - com0[0], dy = com[1] - com0[1];
+    r.speed = (dx * ex + dy * ey) / T;
+    r.lateral_speed = (-dx * ey + dy * ex) / T;
+    r.heading_deg = std::atan2(ey, ex) * 180 / kPi;
+    r.rise = com[2] - com0[2];
+    r.eta = r.speed / r.wave_speed;
+    r.joint_error_rms = nerr ? std::sqrt(err2 / static_cast<double>(nerr)) : 0;
+  }
+  mj_deleteData(d);
+  return r;
+}
+
+SwimResult Swim(const SwimmerParams& p, const SwimSettings& s,
+                const std::function<void(const mjModel*, mjData*)>& after_step,
+                const std::function<void(const mjModel*)>& on_model) {
+  const std::string e = CheckParams(p);
+  if (!e.empty()) app::Die("swimmer parameter " + e);
+  mjModel* m = app::LoadModelFromText(SwimmerScene(p), "the swimmer scene");
+  if (on_model) on_model(m);
+  SwimResult r = SwimModel(m, p, s, after_step);
+  mj_deleteModel(m);
+  return r;
+}
+
+}  // namespace terradyn::swimmer

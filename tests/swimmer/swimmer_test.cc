@@ -1,0 +1,162 @@
+// The sand-swimming robot through MuJoCo and terradyn.granular (linked): the generated model for
+// N = 2..12 segments (fixed length and mass), the travelling wave, forward swimming whose speed
+// rises with frequency, and runs that are bit-identical serial or parallel. Coarse settings (1 ms,
+// 1 cm elements, one or two cycles) keep it short.
+
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "apps/common/app.h"
+#include "apps/common/sweep.h"
+#include "apps/swimmer/swimmer_model.h"
+#include "plugin/granular/granular.h"
+
+namespace terradyn::swimmer {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+SwimmerParams Coarse() {
+  SwimmerParams p;
+  p.timestep = 0.001;
+  p.element_size = 0.01;
+  return p;
+}
+
+SwimSettings Short() {
+  SwimSettings s;
+  s.startup_cycles = 0.5;
+  s.measure_cycles = 1;
+  s.sample_every = 0.05;
+  return s;
+}
+
+TEST(SwimmerModel, LoadsForTwoToTwelveSegmentsAtFixedLengthAndMass) {
+  for (int n = 2; n <= 12; ++n) {
+    for (double alpha : {0.0, 60.0}) {
+      SwimmerParams p;
+      p.segments = n;
+      p.head_alpha = alpha;
+      ASSERT_EQ(CheckParams(p), "");
+      mjModel* m = app::LoadModelFromText(SwimmerScene(p), "swimmer");
+      mjData* d = mj_makeData(m);
+      mj_forward(m, d);
+      double mass = 0;
+      for (int b = 0; b < m->nbody; ++b) mass += m->body_mass[b];
+      EXPECT_NEAR(mass, p.mass, 1e-9) << n;
+      EXPECT_EQ(m->njnt, n) << "a free joint and N - 1 hinges";
+      EXPECT_EQ(m->nu, 2 * (n - 1)) << "a position and a velocity servo per joint";
+      for (int j = 1; j < m->njnt; ++j) {
+        EXPECT_EQ(m->jnt_type[j], mjJNT_HINGE);
+        EXPECT_EQ(m->jnt_axis[3 * j + 2], 1.0) << "hinges about the vertical";
+      }
+      // Straight: the head's front to the tail's end is the total length, at the set depth.
+      const int head = mj_name2id(m, mjOBJ_BODY, "seg0");
+      const int tail = mj_name2id(m, mjOBJ_BODY, ("seg" + std::to_string(n - 1)).c_str());
+      ASSERT_GE(head, 0);
+      ASSERT_GE(tail, 0);
+      const double tail_end = d->xpos[3 * tail] - p.length / n;
+      EXPECT_NEAR(d->xpos[3 * head] - tail_end, p.length, 1e-12) << n;
+      EXPECT_NEAR(d->xpos[3 * head + 2], -p.depth, 1e-12);
+      // Every segment (and the wedge) is tagged.
+      const Granular* bed = Granular::FromData(m, d, 0);
+      ASSERT_NE(bed, nullptr);
+      EXPECT_EQ(static_cast<int>(bed->geoms().size()), n + (alpha != 0 ? 1 : 0));
+      mj_deleteData(d);
+      mj_deleteModel(m);
+    }
+  }
+  SwimmerParams bad;
+  bad.segments = 1;
+  EXPECT_NE(CheckParams(bad), "");
+  bad = SwimmerParams();
+  bad.amplitude = 0.5;
+  EXPECT_NE(CheckParams(bad), "");
+  bad = SwimmerParams();
+  bad.head_alpha = 179;
+  EXPECT_NE(CheckParams(bad), "");
+}
+
+TEST(SwimmerWave, IsTheCommandedSerpenoidTravellingHeadToTail) {
+  SwimmerParams p;
+  const Wave w = MakeWave(p);
+  // The continuous body shape: A / lambda along the axis is the commanded 0.2.
+  double x = 0, y = 0, ymin = 0, ymax = 0;
+  const int steps = 20000;
+  for (int i = 0; i < steps; ++i) {
+    const double th = w.theta0 * std::sin(2 * kPi * (i + 0.5) / steps);
+    x += w.lambda_s * std::cos(th) / steps;
+    y += w.lambda_s * std::sin(th) / steps;
+    ymin = std::min(ymin, y), ymax = std::max(ymax, y);
+  }
+  EXPECT_NEAR((ymax - ymin) / 2 / x, p.amplitude, 1e-4);
+  EXPECT_NEAR(x, w.lambda_x, 1e-6);
+  EXPECT_NEAR(w.lambda_s, p.length / p.waves, 1e-12);
+  // Joint j + 1 repeats joint j one segment's share of a period later: tail-ward travel.
+  const double lag = (p.length / p.segments) / w.lambda_s / p.frequency;
+  for (int j = 1; j + 1 < p.segments; ++j) {
+    for (double t : {0.0, 0.13, 0.71}) {
+      EXPECT_NEAR(JointAngle(p, w, j + 1, t + lag), JointAngle(p, w, j, t), 1e-12);
+      const double h = 1e-6;
+      EXPECT_NEAR(JointRate(p, w, j, t),
+                  (JointAngle(p, w, j, t + h) - JointAngle(p, w, j, t - h)) / (2 * h), 1e-6);
+    }
+  }
+  // In the grains the joints follow the command: rms error under 3% of the joint amplitude.
+  const SwimResult r = Swim(Coarse(), Short());
+  ASSERT_TRUE(r.finite);
+  EXPECT_GT(r.joint_amplitude, 0.5);
+  EXPECT_LT(r.joint_error_rms, 0.03 * r.joint_amplitude);
+}
+
+TEST(SwimmerSwim, MovesForwardHeadFirstFasterAtHigherFrequency) {
+  SwimmerParams slow = Coarse();
+  slow.frequency = 0.5;
+  SwimmerParams fast = Coarse();
+  fast.frequency = 1;
+  const SwimResult a = Swim(slow, Short());
+  const SwimResult b = Swim(fast, Short());
+  ASSERT_TRUE(a.finite && b.finite);
+  EXPECT_GT(a.speed, 0) << "head first";
+  EXPECT_GT(b.speed, 1.5 * a.speed) << "speed rises with frequency (paper: linearly)";
+  EXPECT_LT(b.speed, 2.5 * a.speed);
+  EXPECT_GT(b.eta, 0.1);
+  EXPECT_LT(b.eta, 1.0) << "slower than the wave";
+  EXPECT_LT(std::fabs(b.lateral_speed), 0.2 * b.speed);
+  ASSERT_GT(b.trace.size(), 10u);
+  EXPECT_GT(b.trace.back().head[0] - b.trace.front().head[0], 0);
+}
+
+TEST(SwimmerSwim, SerialAndParallelRunsAreBitIdentical) {
+  std::vector<SwimmerParams> params(3, Coarse());
+  params[1].segments = 4;
+  params[2].head_alpha = 120;
+  std::vector<mjModel*> models;
+  for (const SwimmerParams& p : params) {
+    models.push_back(app::LoadModelFromText(SwimmerScene(p), "swimmer"));
+  }
+  SwimSettings s = Short();
+  s.startup_cycles = 0;
+  s.measure_cycles = 0.5;
+  const auto run = [&](size_t i) { return SwimModel(models[i], params[i], s); };
+  const std::vector<SwimResult> serial = app::RunParallel<SwimResult>(3, 1, run);
+  const std::vector<SwimResult> parallel = app::RunParallel<SwimResult>(3, 3, run);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(serial[i].speed, parallel[i].speed) << i;
+    EXPECT_EQ(serial[i].rise, parallel[i].rise) << i;
+    ASSERT_EQ(serial[i].trace.size(), parallel[i].trace.size());
+    for (size_t k = 0; k < serial[i].trace.size(); ++k) {
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(serial[i].trace[k].com[c], parallel[i].trace[k].com[c]);
+      }
+    }
+  }
+  for (mjModel* m : models) mj_deleteModel(m);
+}
+
+}  // namespace
+}  // namespace terradyn::swimmer
