@@ -1,9 +1,10 @@
 """Plots terradyn_sandbot's CSV files: speed vs omega per phi with the speed trace as an inset
 (seed paper Fig. 2B), and the sensitivity study when present.
 
-usage: plot_sandbot.py RESULTS_FOLDER [--docs DOCS_FOLDER]
+usage: plot_sandbot.py RESULTS_FOLDER [--docs DOCS_FOLDER] [--prefix NAME] [--title TEXT]
 Reads speed_vs_omega.csv, speed_trace.csv (optional) and sensitivity.csv (optional); writes
-sandbot_speed.png and sandbot_sensitivity.png into RESULTS_FOLDER (and copies into DOCS_FOLDER).
+NAME_speed.png and NAME_sensitivity.png (NAME: sandbot) into RESULTS_FOLDER (and copies into
+DOCS_FOLDER).
 """
 import argparse
 import csv
@@ -24,7 +25,7 @@ def read(path, text_columns=()):
                 for r in csv.DictReader(f)]
 
 
-def speed_figure(rows, trace, out):
+def speed_figure(rows, trace, out, title):
     by_phi = defaultdict(list)
     for r in rows:
         if r["finite"]:
@@ -43,7 +44,7 @@ def speed_figure(rows, trace, out):
             transform=ax.get_yaxis_transform())
     ax.set_xlabel("$\\omega$ (rad/s)")
     ax.set_ylabel("speed (cm/s)")
-    ax.set_title("SandBot on poppy seeds, model rft (cf. seed paper Fig. 2B)", fontsize=10)
+    ax.set_title(title, fontsize=10)
     ax.grid(alpha=0.3)
     ax.set_ylim(0, None)
     ax.legend(fontsize=7, loc="lower right")
@@ -94,6 +95,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("results", type=Path)
     parser.add_argument("--docs", type=Path)
+    parser.add_argument("--prefix", default="sandbot")
+    parser.add_argument("--title", default="SandBot on poppy seeds, model rft (cf. seed paper Fig. 2B)")
     args = parser.parse_args()
     try:
         rows = read(args.results / "speed_vs_omega.csv")
@@ -105,10 +108,10 @@ def main():
         sys.exit(f"plot_sandbot: error: cannot read the CSV files in {args.results}: {e}")
     if not rows:
         sys.exit(f"plot_sandbot: error: {args.results / 'speed_vs_omega.csv'} has no rows")
-    outs = [args.results / "sandbot_speed.png"]
-    speed_figure(rows, trace, outs[0])
+    outs = [args.results / f"{args.prefix}_speed.png"]
+    speed_figure(rows, trace, outs[0], args.title)
     if sens:
-        outs.append(args.results / "sandbot_sensitivity.png")
+        outs.append(args.results / f"{args.prefix}_sensitivity.png")
         sensitivity_figure(sens, outs[-1])
     print("Wrote " + " and ".join(str(p) for p in outs))
     if args.docs:

@@ -223,6 +223,10 @@ int Main(int argc, char** argv) {
            {"threads", {std::to_string(app::DefaultThreads()), "worker threads"}},
            {"write-scene",
             {"", "write the scene of --shape (and --alpha) to this MJCF file and exit"}},
+           {"dilatancy",
+            {"off",
+             "drag oscillations above the critical packing (plugin keys dilatancy, critical_phi, "
+             "dilatancy_amplitude, dilatancy_period at their defaults): on, off"}},
            {"out", {"results/drag", "output folder"}}},
           "track:intruder"),
       argc, argv);
@@ -257,6 +261,11 @@ int Main(int argc, char** argv) {
   if (!FindMediumPreset(s.medium)) {
     app::Die("option --medium = '" + s.medium + "'; accepted: " + MediumPresetNames());
   }
+  const std::string dilatancy = opt.Text("dilatancy");
+  if (dilatancy != "on" && dilatancy != "off") {
+    app::Die("option --dilatancy = '" + dilatancy + "'; accepted: on, off");
+  }
+  if (dilatancy == "on") s.extra.emplace_back("dilatancy", "true");
   s.speed = opt.Positive("speed");
   s.distance = opt.Positive("distance");
   s.skip = std::min(0.01, s.distance / 5);

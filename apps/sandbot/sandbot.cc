@@ -546,7 +546,14 @@ int Main(int argc, char** argv) {
              "sweep: keep the rows already in the CSV when its .settings file matches (scene and "
              "model text, clock, periods, time step, config; not the code version): yes, no"}},
            {"scene", {"", "MJCF scene; when not given, the embedded scenes/sandbot.xml"}},
-           {"out", {"results/sandbot", "output folder"}}},
+           {"memory",
+            {"off",
+             "medium memory (the bed remembers grains the legs disturbed; plugin keys memory_*, "
+             "their defaults, over x -0.5..2.5 m, y -0.5..0.5 m): on, off"}},
+           {"out",
+            {"",
+             "output folder; when not given, results/sandbot (results/sandbot_memory "
+             "with --memory on)"}}},
           std::string("track:") + sandbot::kChassisBody),
       static_cast<int>(rest.size()), rest.data());
   if (!conflict.empty()) app::Die(conflict);
@@ -575,7 +582,16 @@ int Main(int argc, char** argv) {
     }
     s.recorder = &recorder;
   }
-  s.overrides = ParseConfig(opt.Text("config"));
+  const std::string memory = opt.Text("memory");
+  if (memory != "on" && memory != "off") {
+    app::Die("option --memory = '" + memory + "'; accepted: on, off");
+  }
+  if (memory == "on") {
+    // The grid covers every walk of the sweep (the slowest walks about 1.3 m along +x); keys
+    // given with --config come after these and override them.
+    s.overrides = {{"memory", "true"}, {"memory_extent", "-0.5 2.5 -0.5 0.5"}};
+  }
+  for (const auto& kv : ParseConfig(opt.Text("config"))) s.overrides.push_back(kv);
   for (const auto& [k, v] : s.overrides) {
     if (k == "phi") app::Die("option --config: set phi with --phi");
   }
@@ -595,6 +611,7 @@ int Main(int argc, char** argv) {
   s.threads = whole("threads", 1);
   if (!opt.Text("timestep").empty()) s.timestep = opt.Positive("timestep");
   s.out = opt.Text("out");
+  if (s.out.empty()) s.out = memory == "on" ? "results/sandbot_memory" : "results/sandbot";
   const std::string resume = opt.Text("resume");
   if (resume != "yes" && resume != "no") {
     app::Die("option --resume = '" + resume + "'; accepted: yes, no");

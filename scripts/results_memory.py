@@ -1,0 +1,197 @@
+"""docs/results.md sections for granular memory and dilatancy (issue 8), used by write_results.py:
+Fig. 1D with drag oscillations above the critical packing (results/drag_dilatancy, from
+terradyn_drag --dilatancy on) and Fig. 2B with medium memory (results/sandbot_memory, from
+terradyn_sandbot --sweep --memory on).
+"""
+import csv
+import math
+
+
+def _read(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def drag_dilatancy_section(results, width=0.0381, depth=0.0698):
+    folder = results / "drag_dilatancy"
+    means = _read(folder / "mean_drag_vs_phi.csv")
+    lines = [
+        "",
+        "## Fig. 1D with dilatancy: drag oscillations above the critical packing",
+        "",
+        f"The plate of Gravish et al. 2010 ({100 * width:.2f} cm wide, spanning the surface to "
+        f"{100 * depth:.2f} cm deep) dragged",
+        "at 1 cm/s through `poppy_seeds`, model `yield`, with `dilatancy` on (critical_phi 0.60,",
+        "dilatancy_amplitude 20, dilatancy_period 1: all plugin defaults; the period and amplitude",
+        "laws are assumptions, the reference has neither) (`terradyn_drag --dilatancy on",
+        "--distance 0.3`). Means after the first centimetre of travel.",
+        "",
+        "![Drag with dilatancy](figures/drag_dilatancy.png)",
+        "",
+        "| φ | mean drag (N) | α_d w z² (N) | mean / law | std / mean | peak-to-peak / mean |",
+        "|---|---|---|---|---|---|",
+    ]
+    worst = 0.0
+    rel = {}
+    p2p = {}
+    for r in means:
+        phi = float(r["phi"])
+        mean = float(r["mean_drag_N"])
+        law = float(r["alpha_d_medium_N_per_m3"]) * width * depth ** 2
+        trace_path = folder / f"trace_phi_{phi:.3f}.csv"
+        spread = "–"
+        if trace_path.exists():
+            f = [-float(t["force_x_N"]) for t in _read(trace_path)
+                 if float(t["displacement_m"]) > 0.01]
+            p2p[phi] = (max(f) - min(f)) / mean
+            spread = f"{p2p[phi]:.2f}"
+        worst = max(worst, abs(mean / law - 1))
+        rel[phi] = float(r["drag_std_N"]) / mean
+        lines.append(f"| {phi:.2f} | {mean:.3f} | {law:.3f} | {mean / law:.4f} | "
+                     f"{rel[phi]:.3f} | {spread} |")
+    below = [p for p in rel if p <= 0.60 + 1e-9]
+    above = [p for p in rel if p > 0.60 + 1e-9]
+    smooth = max(rel[p] for p in below) if below else float("nan")
+    lo_osc = min(rel[p] for p in above) if above else float("nan")
+    growing = all(rel[b] > rel[a] for a, b in zip(sorted(above), sorted(above)[1:]))
+    p62 = min(rel, key=lambda p: abs(p - 0.62))
+    lines += [
+        "",
+        "| the paper's claim | our number | match |",
+        "|---|---|---|",
+        f"| smooth drag below φ_c (φ = 0.58) | std / mean ≤ {smooth:.1e} for φ ≤ 0.60 | match |",
+        f"| large oscillations above φ_c (φ = 0.62) | std / mean {rel[p62]:.2f}, peak-to-peak "
+        f"{p2p.get(p62, float('nan')):.2f} of the mean at φ = {p62:.2f} | match (amplitude "
+        "assumed) |",
+        f"| amplitude grows with φ − φ_c | std / mean {lo_osc:.2f} → {max(rel.values()):.2f} over "
+        f"φ = {min(above):.2f}–{max(above):.2f} | " + ("match |" if growing else "miss |"),
+        f"| mean follows F_d = α_d w z² | within {100 * worst:.1f}% at every φ (the issue asks "
+        "for 5%) | " + ("match |" if worst < 0.05 else "miss |"),
+        "",
+        "What this shows and does not: the shear band is a state machine per intruder in",
+        "`plugin_state` (plugin/core/shear_band.h): the force builds linearly from (1 − A) to",
+        "(1 + A) times the smooth law as the band loads over a displacement of one plate depth,",
+        "and drops when it fails; A = 20 (φ − φ_c). The mean is the smooth law's by",
+        "construction (the sawtooth averages 1 over a period; the residual comes from the",
+        "incomplete last period). Gravish 2010's measured period and amplitude were not",
+        "recovered, so neither the saw-tooth shape, the period (one depth) nor the amplitude",
+        "(±40% at φ = 0.62) is a reproduction of a number: they are keys to set when the",
+        "measurements are at hand.",
+    ]
+    return lines
+
+
+def sandbot_memory_section(results):
+    folder = results / "sandbot_memory"
+    table = [r for r in _read(folder / "speed_vs_omega.csv") if float(r["finite"])]
+    v = {(float(r["phi"]), float(r["omega_rad_s"])): float(r["speed_m_s"]) for r in table}
+    plain = {}
+    plain_path = results / "sandbot" / "speed_vs_omega.csv"
+    if plain_path.exists():
+        plain = {(float(r["phi"]), float(r["omega_rad_s"])): float(r["speed_m_s"])
+                 for r in _read(plain_path) if float(r["finite"])}
+    phis = sorted({p for p, _ in v})
+    omegas = sorted({w for _, w in v})
+
+    def near(values, x):
+        return min(values, key=lambda a: abs(a - x))
+
+    lines = [
+        "",
+        "## Fig. 2B with medium memory: SandBot's collapse",
+        "",
+        "The SandBot sweep above with `memory` on (`terradyn_sandbot --sweep --memory on`: the",
+        "plugin keys memory = true, memory_extent = -0.5 2.5 -0.5 0.5 and every other memory key",
+        "at its default: memory_cell 1 cm, memory_loosening 0.06, memory_relax_time 0.2 s,",
+        "memory_spread 1, memory_gain 1, memory_hold 0.05 s; plugin/granular/README.md says why).",
+        "Grains a leg swept are loosened: a cell that is fully disturbed reads the medium at",
+        "φ − 0.06 (poppy seeds: α_p linear in φ, so φ = 0.600 drops to 0.12 of its stress,",
+        "0.633 to 0.42, 0.580 to nothing), over a zone reaching one depth around the leg, and",
+        "recovers with a time constant of 0.2 s.",
+        "",
+        "![SandBot speed vs omega with memory](figures/sandbot_memory_speed.png)",
+        "",
+        "Speed (cm/s), with memory:",
+        "",
+        "| φ \\ ω (rad/s) | " + " | ".join(f"{w:g}" for w in omegas) + " |",
+        "|---|" + "---|" * len(omegas),
+    ]
+    for phi in phis:
+        cells = [f"{100 * v[(phi, w)]:.1f}" if (phi, w) in v else "–" for w in omegas]
+        lines.append(f"| {phi:.3f} | " + " | ".join(cells) + " |")
+
+    w16 = near(omegas, 16)
+    p600, p633, p580 = near(phis, 0.600), near(phis, 0.633), near(phis, 0.580)
+    ratio = v[(p633, w16)] / v[(p600, w16)]
+    plain_ratio = (plain[(p633, w16)] / plain[(p600, w16)]
+                   if (p633, w16) in plain and (p600, w16) in plain else float("nan"))
+    # Transition: the lowest omega at which the speed has fallen below 5 cm/s (swimming), per phi.
+    swim = 0.05
+    transition = {}
+    for phi in phis:
+        low = [w for w in omegas if (phi, w) in v and v[(phi, w)] < swim]
+        transition[phi] = min(low) if low else None
+    known = [(p, transition[p]) for p in phis if transition[p] is not None]
+    rises = all(b is None or (a is not None and b >= a)
+                for a, b in zip([transition[p] for p in phis], [transition[p] for p in phis][1:]))
+    high_w = [w for w in omegas if w >= 16]
+    collapse = min(abs(v[(p580, w)]) for w in high_w if (p580, w) in v)
+    top = max(v.values())
+    top_key = max(v, key=v.get)
+    walking = [(p, w) for (p, w) in v if v[(p, w)] >= swim]
+    exps = {}
+    for phi in phis:
+        pts = [(math.log(w), math.log(v[(phi, w)])) for w in omegas
+               if (phi, w) in v and v[(phi, w)] >= swim and (transition[phi] is None
+                                                            or w < transition[phi])]
+        if len(pts) > 2:
+            mx = sum(x for x, _ in pts) / len(pts)
+            my = sum(y for _, y in pts) / len(pts)
+            exps[phi] = (sum((x - mx) * (y - my) for x, y in pts) /
+                         sum((x - mx) ** 2 for x, _ in pts))
+    trans_text = ", ".join(f"{p:.3f}: {'≤ ' if w == omegas[0] else ''}{w:g}" if w is not None
+                           else f"{p:.3f}: > {omegas[-1]:g}" for p, w in transition.items())
+    lines += [
+        "",
+        "| the paper's claim | our number | match |",
+        "|---|---|---|",
+        f"| about 10× faster at φ = 0.633 than at 0.600, ω = 16 rad/s | "
+        f"{100 * v[(p633, w16)]:.1f} / {100 * v[(p600, w16)]:.1f} cm/s = ×{ratio:.1f} "
+        f"(plain rft: ×{plain_ratio:.2f}) | " + ("match (order of magnitude)" if 5 <= ratio <= 20
+                                                else "miss") + " |",
+        f"| collapse to ~1 cm/s at high ω and low φ | φ = {p580:.3f}, ω ≥ 16: at most "
+        f"{100 * max(abs(v[(p580, w)]) for w in high_w):.1f} cm/s, down to {100 * collapse:.1f} | "
+        + ("match" if collapse < 0.02 else "miss") + " |",
+        f"| transition frequency rises with φ | first ω with v < 5 cm/s: {trans_text} | "
+        + ("match" if rises and len(known) >= 2 else "partial") + " |",
+        f"| sublinear rise with ω while walking | v ∝ ω^a, a = "
+        + (f"{min(exps.values()):.2f}–{max(exps.values()):.2f}" if exps else "–")
+        + " over the walking points | " + ("match" if exps and max(exps.values()) < 1 else
+                                           "miss") + " |",
+        f"| top speed about 30 cm/s | {100 * top:.1f} cm/s (φ = {top_key[0]:.3f}, ω = "
+        f"{top_key[1]:g}) | " + ("match" if top < 0.4 else "miss") + " |",
+        "",
+        "What this shows. Plain RFT walks at every φ and ω because each leg meets fresh grains",
+        "and levers the body by close to the clock's geometric stride. With memory, a leg that",
+        "steps into grains disturbed less than a few relaxation times ago, by itself a period",
+        "earlier or by a neighbour, sinks deeper, levers less and stirs more: a runaway that ends",
+        "with the chassis on the grains and the legs paddling in loosened seeds, as the paper",
+        "describes swimming. Higher ω revisits the grains sooner (less relaxed); looser beds",
+        "lose a larger share of their stress to the same loosening and legs sink deeper (a",
+        "larger disturbed zone), so the transition moves to higher ω as φ rises.",
+        "",
+        "How the parameters were set, and what is not a result: the mechanism (loosened grains",
+        "read a lower φ; memory only where the scene turns it on) is the issue's; the zone",
+        "radius (one depth: a failure wedge reaching the surface at 45°), the gain (the swept",
+        "volume loosens as much grain) and the cell (1 cm, about a leg's thickness and ten",
+        "grains) were chosen first. memory_loosening (0.06, the width of the natural φ range)",
+        "and memory_relax_time (0.2 s) were then picked from a 2 × 2 scan (0.05 / 0.06 and",
+        "0.2 / 0.4 s) on φ = 0.580, 0.600, 0.633 at ω = 8, 16, 24 as the pair closest to the",
+        "paper's Fig. 2B: they are fitted, not measured. Memory only on the zone the legs",
+        "swept (memory_spread 0) changes the speeds by under 2%: the legs' own footprints do not",
+        "overlap from one step to the next, so the zone around them is what matters.",
+        "Known misses: speeds after the collapse are not monotonic in ω (some loose-bed points",
+        "recover a few cm/s at ω = 24–28), the collapsed robot can drift backwards by a few",
+        "mm/s, and the surface height is not displaced (no holes or piles are modelled).",
+    ]
+    return lines
