@@ -349,10 +349,12 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
   }
   // Stable time step (README, "Time step"): per tagged body, the grains resist penetration like a
   // stiffness k = alpha_max S / 2 (S / 2, half the tagged area, bounds the area a convex body
-  // presents to any direction), and MuJoCo's explicit integration of plugin forces on the body's
-  // mass m is stable below 2 / omega = 2 sqrt(m / k). m: the smaller of the body's mass and its
-  // mean translational effective mass at qpos0 (body_invweight0; 0 while the model compiles, when
-  // no estimate is made).
+  // presents to any direction). Explicit integration of a linear spring is stable below
+  // 2 / omega, omega = sqrt(k / m); on the grains' one-way (plastic) spring the energy already
+  // grows from about 1 / omega for a load starting at rest (measured, docs/accuracy.md), so the
+  // estimate is omega dt <= 1 (static support's bound too). m: the smaller of the body's mass and
+  // its mean translational effective mass at qpos0 (body_invweight0; 0 while the model compiles,
+  // when no estimate is made).
   const double alpha_max = MaxStressPerDepth(*g->law_);
   for (int body : g->bodies_) {
     double area = 0;
@@ -363,7 +365,7 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
     const double inverse = m->body_invweight0[2 * body];
     const double mass = inverse > 0 ? std::min(m->body_mass[body], 1 / inverse) : 0;
     if (!(mass > 0) || !(area > 0) || !(alpha_max > 0)) continue;
-    const double step = 2 * std::sqrt(mass / (alpha_max * area / 2));
+    const double step = std::sqrt(mass / (alpha_max * area / 2));
     if (step < g->stable_timestep_) {
       g->stable_timestep_ = step;
       g->stable_body_ = body;
@@ -372,7 +374,7 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
   if (m->opt.timestep > g->stable_timestep_) {
     mju_warning(
         "%s instance '%s': timestep %g s exceeds the stable step estimate %g s (body '%s': "
-        "2 sqrt(m / k), the grains' stiffness k = alpha_max S / 2); explicit integration of the "
+        "sqrt(m / k), the grains' stiffness k = alpha_max S / 2); explicit integration of the "
         "granular force may overshoot and gain energy: use a timestep below %g s",
         kGranularPluginName, g->name_.c_str(), m->opt.timestep, g->stable_timestep_,
         Name(m, mjOBJ_BODY, g->stable_body_).c_str(), g->stable_timestep_);

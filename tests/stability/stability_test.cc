@@ -462,9 +462,9 @@ class WarningCollector {
 
 TEST(TimeStep, LoadWarnsWhenTheStepExceedsTheEstimate) {
   // 10 g, 2 cm plate in Mars simulant (alpha_p 3.05 N/cm^3): k = alpha_p S / 2 with S the plate's
-  // area (two faces and the rim: 2 (4e-4) + 4 (0.02)(0.002)) gives 2 sqrt(m / k) = 4.5 ms.
+  // area (two faces and the rim: 2 (4e-4) + 4 (0.02)(0.002)) gives sqrt(m / k) = 2.6 ms.
   const double area = 2 * 0.02 * 0.02 + 4 * 0.02 * 0.002, k = kMars * area / 2;
-  const double estimate = 2 * std::sqrt(0.01 / k);
+  const double estimate = std::sqrt(0.01 / k);
   for (double timestep : {0.5 * estimate, 1.5 * estimate}) {
     WarningCollector warnings;
     std::string error;

@@ -1,0 +1,3 @@
+# Error against run time per scene family, and the measured largest stable time step (issue #5).
+add_executable(terradyn_accuracy accuracy.cc)
+target_link_libraries(terradyn_accuracy PRIVATE terradyn_sandbot_lib terradyn_app terradyn)

@@ -1,0 +1,76 @@
+"""Plots terradyn_accuracy's CSVs: error against cost (wall time per simulated second) per family,
+one marker per knob, the Pareto front drawn, the plugin defaults circled.
+
+usage: plot_accuracy.py RESULTS_FOLDER [--docs DOCS_FOLDER]
+"""
+import argparse
+import csv
+import shutil
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+FAMILIES = ["penetration", "drag", "lift", "sandbot"]
+MARKERS = {"default": "*", "element_size": "o", "timestep": "s", "regularization_speed": "^"}
+COLOURS = {"Euler": "tab:blue", "implicitfast": "tab:orange", "RK4": "tab:green"}
+
+
+def pareto(points):
+    """Points (cost, error) not beaten in both by another point, by increasing cost."""
+    front, best = [], float("inf")
+    for cost, error in sorted(points):
+        if error < best:
+            front.append((cost, error))
+            best = error
+    return front
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("results", type=Path)
+    parser.add_argument("--docs", type=Path)
+    args = parser.parse_args()
+    present = [f for f in FAMILIES if (args.results / f"{f}.csv").exists()]
+    if not present:
+        sys.exit(f"plot_accuracy: error: no family CSV in {args.results}")
+    fig, axes = plt.subplots(1, len(present), figsize=(4.2 * len(present), 3.8), dpi=110)
+    if len(present) == 1:
+        axes = [axes]
+    for ax, family in zip(axes, present):
+        with open(args.results / f"{family}.csv", newline="") as f:
+            rows = [r for r in csv.DictReader(f) if r["finite"] == "1"]
+        floor = 1e-7
+        points = []
+        for r in rows:
+            cost, error = float(r["wall_s_per_sim_s"]), max(float(r["relative_error"]), floor)
+            points.append((cost, error))
+            ax.loglog(cost, error, MARKERS[r["knob"]], color=COLOURS.get(r["integrator"], "k"),
+                      ms=9 if r["knob"] == "default" else 5, alpha=0.85,
+                      mec="k" if r["knob"] == "default" else "none")
+        front = pareto(points)
+        ax.loglog(*zip(*front), "k--", lw=0.8)
+        ax.set_title(family, fontsize=9)
+        ax.set_xlabel("wall s per simulated s")
+        ax.grid(alpha=0.3, which="both")
+    axes[0].set_ylabel("relative error")
+    handles = [plt.Line2D([], [], ls="", marker=m, color="gray", label=k)
+               for k, m in MARKERS.items()]
+    handles += [plt.Line2D([], [], ls="", marker="s", color=c, label=i)
+                for i, c in COLOURS.items()]
+    axes[-1].legend(handles=handles, fontsize=7, loc="best")
+    fig.suptitle("Error against cost (dashed: Pareto front; star: plugin defaults)", fontsize=9)
+    fig.tight_layout()
+    out = args.results / "accuracy.png"
+    fig.savefig(out)
+    print(f"Wrote {out}")
+    if args.docs:
+        args.docs.mkdir(parents=True, exist_ok=True)
+        shutil.copy(out, args.docs / out.name)
+
+
+if __name__ == "__main__":
+    main()
