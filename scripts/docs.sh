@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Regenerates docs/: runs the experiments, copies the figures that matter into docs/figures/ and
+# rewrites docs/results.md from the results' CSV files.
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+"$ROOT/scripts/setup.sh"
+cd "$ROOT"
+./build/bin/terradyn_penetration --out results/penetration
+.venv/bin/python scripts/plot_penetration.py results/penetration --docs docs/figures
+./build/bin/terradyn_penetration --phi 0.6 --sweep 0.6 --still results/render/penetration.png \
+  --window 6.5 --out results/render
+ffmpeg -v error -y -i results/render/penetration.png -q:v 3 docs/figures/penetration_render.jpg
+./build/bin/terradyn_lift --out results/lift
+.venv/bin/python scripts/plot_lift.py results/lift --docs docs/figures
+./build/bin/terradyn_convergence --out results/convergence
+.venv/bin/python scripts/plot_convergence.py results/convergence --docs docs/figures
+./build/bin/terradyn_accuracy --out results/accuracy
+./build/bin/terradyn_accuracy --stable-step yes --out results/accuracy
+.venv/bin/python scripts/plot_accuracy.py results/accuracy --docs docs/figures
+./build/bin/terradyn_sandbot --sweep --resume no --out results/sandbot
+./build/bin/terradyn_sandbot --sensitivity --out results/sandbot
+./build/bin/terradyn_sandbot --demo --out results/sandbot
+./build/bin/terradyn_sandbot --demo --out results/render --still results/render/sandbot.png \
+  --window 1
+ffmpeg -v error -y -i results/render/sandbot.png -q:v 3 docs/figures/sandbot_render.jpg
+.venv/bin/python scripts/plot_sandbot.py results/sandbot --docs docs/figures
+./build/bin/terradyn_drag --mode phi --dilatancy on --distance 0.3 --out results/drag_dilatancy
+.venv/bin/python scripts/plot_memory.py results --docs docs/figures
+./build/bin/terradyn_sandbot --sweep --memory on --resume no --out results/sandbot_memory
+.venv/bin/python scripts/plot_sandbot.py results/sandbot_memory --docs docs/figures \
+  --prefix sandbot_memory --title "SandBot on poppy seeds, rft with medium memory (cf. Fig. 2B)"
+.venv/bin/python scripts/write_results.py results docs/results.md

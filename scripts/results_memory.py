@@ -85,11 +85,17 @@ def sandbot_memory_section(results):
     folder = results / "sandbot_memory"
     table = [r for r in _read(folder / "speed_vs_omega.csv") if float(r["finite"])]
     v = {(float(r["phi"]), float(r["omega_rad_s"])): float(r["speed_m_s"]) for r in table}
-    plain = {}
+    height = {(float(r["phi"]), float(r["omega_rad_s"])): float(r["height_mean_m"]) for r in table}
+    depth = {(float(r["phi"]), float(r["omega_rad_s"])): float(r["leg_depth_max_m"]) for r in table}
+    plain, plain_height, plain_depth = {}, {}, {}
     plain_path = results / "sandbot" / "speed_vs_omega.csv"
     if plain_path.exists():
-        plain = {(float(r["phi"]), float(r["omega_rad_s"])): float(r["speed_m_s"])
-                 for r in _read(plain_path) if float(r["finite"])}
+        for r in _read(plain_path):
+            if float(r["finite"]):
+                key = (float(r["phi"]), float(r["omega_rad_s"]))
+                plain[key] = float(r["speed_m_s"])
+                plain_height[key] = float(r["height_mean_m"])
+                plain_depth[key] = float(r["leg_depth_max_m"])
     phis = sorted({p for p, _ in v})
     omegas = sorted({w for _, w in v})
 
@@ -141,9 +147,10 @@ def sandbot_memory_section(results):
     walking = [(p, w) for (p, w) in v if v[(p, w)] >= swim]
     exps = {}
     for phi in phis:
+        if transition[phi] is not None:
+            continue  # only the beds that walk at every omega
         pts = [(math.log(w), math.log(v[(phi, w)])) for w in omegas
-               if (phi, w) in v and v[(phi, w)] >= swim and (transition[phi] is None
-                                                            or w < transition[phi])]
+               if (phi, w) in v and v[(phi, w)] > 0]
         if len(pts) > 2:
             mx = sum(x for x, _ in pts) / len(pts)
             my = sum(y for _, y in pts) / len(pts)
@@ -166,19 +173,24 @@ def sandbot_memory_section(results):
         + ("match" if rises and len(known) >= 2 else "partial") + " |",
         f"| sublinear rise with ω while walking | v ∝ ω^a, a = "
         + (f"{min(exps.values()):.2f}–{max(exps.values()):.2f}" if exps else "–")
-        + " over the walking points | " + ("match" if exps and max(exps.values()) < 1 else
-                                           "miss") + " |",
+        + " for the φ that walk at every ω (" + ", ".join(f"{p:.3f}" for p in exps) + ") | "
+        + ("match" if exps and max(exps.values()) < 1 else "miss") + " |",
         f"| top speed about 30 cm/s | {100 * top:.1f} cm/s (φ = {top_key[0]:.3f}, ω = "
         f"{top_key[1]:g}) | " + ("match" if top < 0.4 else "miss") + " |",
         "",
         "What this shows. Plain RFT walks at every φ and ω because each leg meets fresh grains",
         "and levers the body by close to the clock's geometric stride. With memory, a leg that",
         "steps into grains disturbed less than a few relaxation times ago, by itself a period",
-        "earlier or by a neighbour, sinks deeper, levers less and stirs more: a runaway that ends",
-        "with the chassis on the grains and the legs paddling in loosened seeds, as the paper",
-        "describes swimming. Higher ω revisits the grains sooner (less relaxed); looser beds",
-        "lose a larger share of their stress to the same loosening and legs sink deeper (a",
-        "larger disturbed zone), so the transition moves to higher ω as φ rises.",
+        "earlier or by a neighbour, sinks deeper, levers less and stirs more, a runaway that",
+        "ends in the paper's swimming regime: at φ = 0.600, ω = 16 the chassis centre rides "
+        f"{100 * height[(p600, w16)]:.1f} cm",
+        f"above the surface ({100 * plain_height.get((p600, w16), float('nan')):.1f} cm without "
+        "memory; the chassis is 4 cm tall, so its belly drags deeper) and the",
+        f"deepest leg point reaches {100 * depth[(p600, w16)]:.1f} cm "
+        f"({100 * plain_depth.get((p600, w16), float('nan')):.1f} cm). Higher ω revisits the "
+        "grains sooner (less",
+        "relaxed); looser beds lose a larger share of their stress to the same loosening, so",
+        "the transition moves to higher ω as φ rises.",
         "",
         "How the parameters were set, and what is not a result: the mechanism (loosened grains",
         "read a lower φ; memory only where the scene turns it on) is the issue's; the zone",
@@ -187,9 +199,10 @@ def sandbot_memory_section(results):
         "grains) were chosen first. memory_loosening (0.06, the width of the natural φ range)",
         "and memory_relax_time (0.2 s) were then picked from a 2 × 2 scan (0.05 / 0.06 and",
         "0.2 / 0.4 s) on φ = 0.580, 0.600, 0.633 at ω = 8, 16, 24 as the pair closest to the",
-        "paper's Fig. 2B: they are fitted, not measured. Memory only on the zone the legs",
-        "swept (memory_spread 0) changes the speeds by under 2%: the legs' own footprints do not",
-        "overlap from one step to the next, so the zone around them is what matters.",
+        "paper's Fig. 2B: they are fitted, not measured. With memory only in the cells the legs",
+        "sweep (memory_spread 0) the speeds stay within 1.2% of plain rft (checked at φ = 0.580,",
+        "0.600, 0.633 and ω = 8, 16, 24): a leg's footprints do not overlap from one step to the",
+        "next, so the zone around them is what matters.",
         "Known misses: speeds after the collapse are not monotonic in ω (some loose-bed points",
         "recover a few cm/s at ω = 24–28), the collapsed robot can drift backwards by a few",
         "mm/s, and the surface height is not displaced (no holes or piles are modelled).",

@@ -6,6 +6,8 @@ import csv
 import sys
 from pathlib import Path
 
+import results_memory
+
 
 def rows(path):
     with open(path, newline="") as f:
@@ -383,6 +385,11 @@ def main():
         text += convergence_section(results)
     if (results / "sandbot" / "speed_vs_omega.csv").exists():
         text += sandbot_section(results)
+    # Granular memory and dilatancy (issue 8): scripts/results_memory.py.
+    if (results / "drag_dilatancy" / "mean_drag_vs_phi.csv").exists():
+        text += results_memory.drag_dilatancy_section(results)
+    if (results / "sandbot_memory" / "speed_vs_omega.csv").exists():
+        text += results_memory.sandbot_memory_section(results)
     out.write_text("\n".join(text) + "\n")
     print(f"Wrote {out}")
 
