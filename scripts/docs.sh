@@ -24,6 +24,11 @@ ffmpeg -v error -y -i results/render/penetration.png -q:v 3 docs/figures/penetra
   --window 1
 ffmpeg -v error -y -i results/render/sandbot.png -q:v 3 docs/figures/sandbot_render.jpg
 .venv/bin/python scripts/plot_sandbot.py results/sandbot --docs docs/figures
+./build/bin/terradyn_drag --out results/drag
+./build/bin/terradyn_drag --mode alpha --distance 0.03 --out results/drag
+.venv/bin/python scripts/plot_drag.py results/drag --docs docs/figures
+./build/bin/terradyn_swimmer --mode all --resume no --out results/swimmer
+.venv/bin/python scripts/plot_swimmer.py results/swimmer --docs docs/figures
 ./build/bin/terradyn_drag --mode phi --dilatancy on --distance 0.3 --out results/drag_dilatancy
 .venv/bin/python scripts/plot_memory.py results --docs docs/figures
 ./build/bin/terradyn_sandbot --sweep --memory on --resume no --out results/sandbot_memory

@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 import results_memory
+import results_swimmer
 
 
 def rows(path):
@@ -385,6 +386,13 @@ def main():
         text += convergence_section(results)
     if (results / "sandbot" / "speed_vs_omega.csv").exists():
         text += sandbot_section(results)
+    # Drag, wedges and the sand-swimmer (issue 4): scripts/results_swimmer.py.
+    if (results / "drag" / "mean_drag_vs_phi.csv").exists():
+        text += results_swimmer.drag_section(results)
+    if (results / "drag" / "wedge_vs_alpha.csv").exists():
+        text += results_swimmer.wedge_section(results)
+    if (results / "swimmer" / "heads.csv").exists():
+        text += results_swimmer.swimmer_section(results)
     # Granular memory and dilatancy (issue 8): scripts/results_memory.py.
     if (results / "drag_dilatancy" / "mean_drag_vs_phi.csv").exists():
         text += results_memory.drag_dilatancy_section(results)

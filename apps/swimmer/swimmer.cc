@@ -268,7 +268,8 @@ int Main(int argc, char** argv) {
            {"cycles", {"2", "cycles over which the speed is measured"}},
            {"frequencies", {"0.25,0.5,1,1.5,2", "--mode frequency: Hz"}},
            {"segment-counts", {"2,3,4,5,7,9,12", "--mode segments: N"}},
-           {"head-alphas", {"60,110,150", "--mode heads: wedge angles, deg"}},
+           {"head-alphas", {"30,60,90,110,130,150,170", "--mode heads: wedge angles, deg"}},
+           {"head-cycles", {"4", "--mode heads: cycles measured (the rise is slow)"}},
            {"threads", {std::to_string(app::DefaultThreads()), "worker threads"}},
            {"resume", {"yes", "yes: keep the rows already in a sweep's CSV; no: start afresh"}},
            {"write-scene", {"", "write the scene of these parameters to this file and exit"}},
@@ -331,7 +332,11 @@ int Main(int argc, char** argv) {
   if (mode == "run" || all) RunOne(s);
   if (mode == "frequency" || all) Frequencies(s, opt.Numbers("frequencies"));
   if (mode == "segments" || all) Segments(s, opt.Numbers("segment-counts"));
-  if (mode == "heads" || all) Heads(s, opt.Numbers("head-alphas"));
+  if (mode == "heads" || all) {
+    Setup heads = s;
+    heads.settings.measure_cycles = opt.Positive("head-cycles");
+    Heads(heads, opt.Numbers("head-alphas"));
+  }
   return 0;
 }
 
