@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -76,7 +77,20 @@ void Describe(const Setup& s) {
 struct Sweep {
   std::vector<SwimmerParams> params;
   std::vector<double> keys;
+  // Every parameter and setting but the swept one: a table is resumed only with the same.
+  std::string fingerprint;
 };
+
+// The parameters and settings as text; the swept one is set to NaN by the caller.
+std::string Fingerprint(const SwimmerParams& p, const SwimSettings& s) {
+  std::string extra;
+  for (const auto& [key, value] : p.extra) extra += key + "=" + value + ";";
+  return app::CsvNumbers({static_cast<double>(p.segments), p.length, p.width, p.height, p.mass,
+                          p.depth, p.waves, p.amplitude, p.frequency, p.head_alpha, p.kp, p.kv,
+                          p.timestep, p.element_size, p.regularization_speed, s.startup_cycles,
+                          s.measure_cycles}) +
+         "," + p.model + "," + p.medium + "," + extra + "\n";
+}
 
 std::vector<SwimResult> RunSweep(const Setup& s, const std::string& label, const Sweep& sweep,
                                  app::KeyedCsv* table, const std::string& csv,
@@ -84,6 +98,20 @@ std::vector<SwimResult> RunSweep(const Setup& s, const std::string& label, const
                                  std::vector<bool>* ran) {
   std::string error;
   if (s.resume && !table->Read(csv, &error)) app::Die(error + "; use --resume no to start afresh");
+  const std::string stamp = csv + ".settings";
+  if (s.resume && !table->rows().empty()) {
+    std::ifstream in(stamp);
+    const std::string was((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (was != sweep.fingerprint) {
+      app::Die("'" + csv + "' was written with other settings (" + stamp +
+               "); use another --out, or --resume no to start afresh");
+    }
+  }
+  {
+    std::ofstream out(stamp);
+    out << sweep.fingerprint;
+    if (!out) app::Die("cannot write '" + stamp + "'");
+  }
   std::vector<size_t> todo;
   ran->assign(sweep.params.size(), false);
   for (size_t i = 0; i < sweep.params.size(); ++i) {
@@ -177,12 +205,15 @@ int Frequencies(const Setup& s, const std::vector<double>& freqs) {
     sweep.params.push_back(p);
     sweep.keys.push_back(f);
   }
+  SwimmerParams base = s.params;
+  base.frequency = NAN;
+  sweep.fingerprint = Fingerprint(base, s.settings);
   app::KeyedCsv table(std::string("frequency_hz,") + kRunColumns, 1);
   std::vector<bool> ran;
   RunSweep(
       s, "frequency", sweep, &table, s.out + "/speed_vs_frequency.csv",
       [&](size_t i, const SwimResult& r) { return RunRow(sweep.keys[i], r); }, &ran);
-  std::printf("  %-8s %-14s %-8s\n", "f (Hz)", "speed (cm/s)", "eta");
+  std::printf("  %s\n", table.header().c_str());
   for (const auto& [key, row] : table.rows()) std::printf("  %s\n", row.c_str());
   return 0;
 }
@@ -200,11 +231,15 @@ int Segments(const Setup& s, const std::vector<double>& counts) {
     sweep.params.push_back(p);
     sweep.keys.push_back(c);
   }
+  SwimmerParams base = s.params;
+  base.segments = 0;
+  sweep.fingerprint = Fingerprint(base, s.settings);
   app::KeyedCsv table(std::string("segments,") + kRunColumns, 1);
   std::vector<bool> ran;
   RunSweep(
       s, "segments", sweep, &table, s.out + "/eta_vs_segments.csv",
       [&](size_t i, const SwimResult& r) { return RunRow(sweep.keys[i], r); }, &ran);
+  std::printf("  %s\n", table.header().c_str());
   for (const auto& [key, row] : table.rows()) std::printf("  %s\n", row.c_str());
   return 0;
 }
@@ -219,6 +254,9 @@ int Heads(const Setup& s, const std::vector<double>& alphas) {
     sweep.params.push_back(p);
     sweep.keys.push_back(a);
   }
+  SwimmerParams base = s.params;
+  base.head_alpha = NAN;
+  sweep.fingerprint = Fingerprint(base, s.settings);
   app::KeyedCsv table(std::string("head_alpha_deg,") + kRunColumns, 1);
   // Trajectories are rewritten whole: no resuming for them.
   Setup fresh = s;

@@ -27,3 +27,9 @@ foreach(bad "--segments;1" "--segments;2.5" "--amplitude;0.5" "--mode;fly" "--he
            --out ${CMAKE_CURRENT_BINARY_DIR}/bad)
   set_tests_properties(swimmer.bad_option_${name} PROPERTIES WILL_FAIL TRUE)
 endforeach()
+
+# Sweeps resume: a table completed in two runs (two threads) equals one run in one thread.
+add_test(NAME swimmer.sweep_resume
+         COMMAND ${CMAKE_COMMAND} -DAPP=$<TARGET_FILE:terradyn_swimmer>
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sweep_resume
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_resume_test.cmake)

@@ -7,6 +7,7 @@
 #include <mujoco/mujoco.h>
 
 #include <cmath>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -156,6 +157,36 @@ TEST(SwimmerSwim, SerialAndParallelRunsAreBitIdentical) {
     }
   }
   for (mjModel* m : models) mj_deleteModel(m);
+}
+
+// The sweeps' resumable tables (apps/common/sweep.h): rows sorted by key, replaced by key, read
+// back whole, rows cut short skipped, another header refused.
+TEST(KeyedCsv, RoundTripSortsByKeyAndSkipsRowsCutShort) {
+  const std::string path = ::testing::TempDir() + "/keyed_csv_test.csv";
+  app::KeyedCsv table("f,speed", 1);
+  table.Put(app::KeyedCsv::KeyOf({2}), "2,0.3");
+  table.Put(app::KeyedCsv::KeyOf({0.5}), "0.5,0.1");
+  table.Put(app::KeyedCsv::KeyOf({2.0000000001}), "2,0.4");  // the same key: replaced
+  ASSERT_EQ(table.rows().size(), 2u);
+  EXPECT_EQ(table.rows()[0].second, "0.5,0.1");
+  EXPECT_EQ(table.rows()[1].second, "2,0.4");
+  std::string error;
+  ASSERT_TRUE(table.Write(path, &error)) << error;
+  {
+    std::ofstream append(path, std::ios::app);
+    append << "3\n";  // an interrupted write
+  }
+  app::KeyedCsv back("f,speed", 1);
+  ASSERT_TRUE(back.Read(path, &error)) << error;
+  ASSERT_EQ(back.rows().size(), 2u);
+  EXPECT_TRUE(back.Has(app::KeyedCsv::KeyOf({0.5})));
+  EXPECT_FALSE(back.Has(app::KeyedCsv::KeyOf({3})));
+  app::KeyedCsv other("f,speed,eta", 1);
+  EXPECT_FALSE(other.Read(path, &error));
+  EXPECT_NE(error.find("header"), std::string::npos);
+  app::KeyedCsv missing("f,speed", 1);
+  EXPECT_TRUE(missing.Read(path + ".absent", &error));
+  EXPECT_TRUE(missing.rows().empty());
 }
 
 }  // namespace
