@@ -14,6 +14,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -45,7 +46,9 @@ constexpr char kModes[] =
     "                 omega: the two speeds and their ratio\n"
     "  --sweep        speed vs omega for each phi (Fig. 2B) and the speed trace (its inset);\n"
     "                 rows already in <out>/speed_vs_omega.csv are kept (resume)\n"
-    "  --sensitivity  one assumption or setting changed at a time, at one omega\n";
+    "  --sensitivity  one assumption or setting changed at a time, at one omega\n"
+    "  --cost         step time with medium memory and dilatancy on against off, one thread,\n"
+    "                 interleaved rounds in one run\n";
 
 // FNV-1a, 64 bit: a stable fingerprint of the scene text for the resume check.
 uint64_t Fingerprint(const sandbot::SceneSource& s) {
@@ -502,6 +505,56 @@ int Sensitivity(const Setup& s, const std::vector<double>& phis,
   return finite ? 0 : 1;
 }
 
+// --cost ---------------------------------------------------------------------------------------
+// Wall time per step of the same walk with the plugin's state-carrying options off and on, in this
+// thread, in interleaved rounds (the fastest round of each counts, so that other load on the
+// machine shows as little as possible). Memory is on over the --memory grid; dilatancy at the
+// plugin's defaults (phi above critical_phi 0.60, so the shear band runs).
+int Cost(const Setup& s, double phi, double omega) {
+  struct CostVariant {
+    const char* name;
+    app::Config config;
+  };
+  const std::vector<CostVariant> variants = {
+      {"off", {}},
+      {"memory", {{"memory", "true"}, {"memory_extent", "-0.5 2.5 -0.5 0.5"}}},
+      {"dilatancy", {{"dilatancy", "true"}}},
+      {"memory+dilatancy",
+       {{"memory", "true"}, {"memory_extent", "-0.5 2.5 -0.5 0.5"}, {"dilatancy", "true"}}},
+  };
+  Models models;
+  std::vector<const mjModel*> compiled;
+  for (const CostVariant& v : variants) compiled.push_back(models.Add(Compile(s, phi, v.config)));
+  const WalkSettings w = At(s, omega);
+  std::printf("terradyn_sandbot --cost: phi %.3f, omega %g rad/s, one thread, 5 rounds\n", phi,
+              omega);
+  Describe(s, compiled[0], omega);
+  std::vector<double> best(variants.size(), 1e300), speed(variants.size(), 0);
+  long steps = 0;
+  for (int round = 0; round < 5; ++round) {
+    for (size_t i = 0; i < variants.size(); ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const WalkResult r = sandbot::Walk(compiled[i], w);
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      best[i] = std::min(best[i], t / static_cast<double>(r.steps));
+      speed[i] = r.speed;
+      steps = r.steps;
+    }
+  }
+  app::MakeFolder(s.out);
+  std::ofstream csv(s.out + "/cost.csv");
+  csv << "variant,phi,omega_rad_s,steps,step_time_s,ratio_to_off,speed_m_s\n";
+  std::printf("  %-18s %-14s %-12s %s\n", "variant", "step (us)", "ratio", "speed (cm/s)");
+  for (size_t i = 0; i < variants.size(); ++i) {
+    csv << variants[i].name << ',' << phi << ',' << omega << ',' << steps << ',' << best[i] << ','
+        << best[i] / best[0] << ',' << speed[i] << '\n';
+    std::printf("  %-18s %-14.1f %-12.3f %.2f\n", variants[i].name, 1e6 * best[i],
+                best[i] / best[0], 100 * speed[i]);
+  }
+  std::printf("Wrote %s/cost.csv\n", s.out.c_str());
+  return 0;
+}
+
 int Main(int argc, char** argv) {
   // The mode flags take no value; the rest are --key value options.
   std::vector<char*> rest = {argv[0]};
@@ -509,7 +562,7 @@ int Main(int argc, char** argv) {
   bool help = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--demo" || a == "--sweep" || a == "--sensitivity") {
+    if (a == "--demo" || a == "--sweep" || a == "--sensitivity" || a == "--cost") {
       if (!mode.empty() && mode != a) conflict = "give one mode, not " + mode + " and " + a;
       mode = a;
     } else {
@@ -621,6 +674,7 @@ int Main(int argc, char** argv) {
     return opt.Text(key).empty() ? fallback : opt.Numbers(key);
   };
   if (mode == "--demo") return Demo(s, list("phi", {0.58, 0.63}), list("omega", {16}));
+  if (mode == "--cost") return Cost(s, list("phi", {0.633}).at(0), list("omega", {16}).at(0));
   if (mode == "--sensitivity") {
     return Sensitivity(s, list("phi", {0.600, 0.633}), list("omega", {16}));
   }

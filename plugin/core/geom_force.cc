@@ -110,13 +110,11 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
 
 void GeomDeposit(const std::vector<SurfaceElement>& elements, const GeomMotion& motion,
                  double surface_height, const MediumMemory& memory, double* state, double dt,
-                 double time, int id) {
+                 double time, int id, SweptZone* zone) {
   const Eigen::Matrix3d& R = motion.rotation;
   const Eigen::Vector3d up = R.row(2).transpose();
   const double surface_depth = surface_height - motion.position.z();
   const bool disk = memory.params().spread > 0;
-  double volume = 0, deepest = 0, reach = 0;
-  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
   for (const SurfaceElement& e : elements) {
     const double depth = surface_depth - up.dot(e.center);
     if (!(depth > 0)) continue;  // centre above the surface: nothing swept below it
@@ -130,16 +128,20 @@ void GeomDeposit(const std::vector<SurfaceElement>& elements, const GeomMotion& 
       continue;
     }
     const double swept = e.area * normal_speed * dt;
-    volume += swept;
-    centroid += swept * p.head<2>();
-    deepest = std::max(deepest, depth);
-    reach = std::max(reach, r.head<2>().norm());
+    zone->volume += swept;
+    zone->weighted += swept * p.head<2>();
+    zone->deepest = std::max(zone->deepest, depth);
+    zone->lo = zone->lo.cwiseMin(p.head<2>());
+    zone->hi = zone->hi.cwiseMax(p.head<2>());
   }
-  if (!disk || !(volume > 0)) return;
-  // The zone around the intruder that its motion disturbs: its own horizontal reach plus
-  // `spread` times its depth, centred on where it swept.
-  centroid /= volume;
-  memory.DepositDisk(state, centroid.x(), centroid.y(), reach + memory.params().spread * deepest,
+}
+
+void SweptZone::Deposit(const MediumMemory& memory, double* state, double time, int id) const {
+  if (!(volume > 0)) return;
+  // The zone the intruder's motion disturbs: where it swept plus `spread` times its depth.
+  const Eigen::Vector2d centre = weighted / volume;
+  const double reach = (centre - lo).cwiseAbs().cwiseMax((hi - centre).cwiseAbs()).norm();
+  memory.DepositDisk(state, centre.x(), centre.y(), reach + memory.params().spread * deepest,
                      deepest, volume, time, id);
 }
 

@@ -81,11 +81,25 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
                  double regularization_speed = 0, Eigen::Vector3d* element_forces = nullptr,
                  const MemoryView* memory = nullptr);
 
-// Records in the memory (state of `memory`, written) the grains the geom's submerged, leading
-// elements sweep over dt: MediumMemory::Deposit at each element's centre. Allocates nothing.
+// What an intruder swept through the grains over a step, summed over its geoms (for a disturbed
+// zone around it, MediumMemory::DepositDisk): the volume, the deepest swept point, and the
+// volume-weighted centre and bounding box of where it swept, horizontally.
+struct SweptZone {
+  double volume = 0, deepest = 0;                         // m^3, m
+  Eigen::Vector2d weighted = Eigen::Vector2d::Zero();     // sum of volume x position
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300);  // bounding box of the swept centres
+  Eigen::Vector2d hi = Eigen::Vector2d::Constant(-1e300);
+  // Deposits the zone: a disk around the swept centre of radius (farthest box corner + spread x
+  // deepest depth). Nothing when nothing was swept.
+  void Deposit(const MediumMemory& memory, double* state, double time, int id) const;
+};
+
+// Records the grains the geom's submerged, leading elements sweep over dt: with the memory's
+// spread 0, MediumMemory::Deposit at each element's centre (state written); else added to *zone
+// (state untouched; the caller deposits the zone once per intruder). Allocates nothing.
 void GeomDeposit(const std::vector<SurfaceElement>& elements, const GeomMotion& motion,
                  double surface_height, const MediumMemory& memory, double* state, double dt,
-                 double time, int id);
+                 double time, int id, SweptZone* zone);
 
 }  // namespace terradyn
 

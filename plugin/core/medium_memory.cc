@@ -32,9 +32,18 @@ long long MediumMemory::CellAt(double x, double y) const {
   return static_cast<long long>(fy) * nx_ + static_cast<long long>(fx);
 }
 
+double MediumMemory::Decay(double elapsed) const {
+  if (std::isinf(p_.relax_time) || !(elapsed > 0)) return 1;
+  const double x = elapsed / p_.relax_time;
+  // Most deposits follow one a step earlier (x ~ dt / relax_time): the series to x^3 is exact to
+  // x^4 / 24 < 5e-10 there, and much cheaper than exp.
+  if (x < 0.01) return 1 - x * (1 - x * (0.5 - x / 6));
+  return std::exp(-x);
+}
+
 double MediumMemory::Relaxed(double value, double elapsed) const {
-  if (!(value > 0) || std::isinf(p_.relax_time)) return value;
-  return value * std::exp(-std::max(0.0, elapsed) / p_.relax_time);
+  if (!(value > 0)) return value;
+  return value * Decay(elapsed);
 }
 
 double MediumMemory::Disturbance(const double* state, long long cell, double time) const {
@@ -62,9 +71,10 @@ void MediumMemory::AddTo(double* state, long long c, double depth, double amount
   double* s = state + kStatePerCell * c;
   const double elapsed = time - s[1];
   const bool same_visit = static_cast<int>(s[3]) == id && elapsed < p_.hold;
-  s[0] = Relaxed(s[0], elapsed);
+  const double decay = s[0] > 0 ? Decay(elapsed) : 1;
+  s[0] *= decay;
   if (same_visit) {
-    s[4] = Relaxed(s[4], elapsed);
+    s[4] *= decay;
   } else {  // a new visit: remember the cell as this intruder found it
     s[3] = id;
     s[4] = s[0];

@@ -90,6 +90,8 @@ class MediumMemory {
 
  private:
   double Relaxed(double value, double elapsed) const;
+  // exp(-elapsed / relax_time) (1 when nothing elapsed or relax_time is infinite).
+  double Decay(double elapsed) const;
   // Adds disturbance `amount` to cell c at depth `depth`, starting a visit of `id` if none is on.
   void AddTo(double* state, long long c, double depth, double amount, double time, int id) const;
 

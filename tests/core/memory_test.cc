@@ -158,7 +158,8 @@ TEST(MediumMemory, GeomForceOnAFreshBedIsTheMemorylessForceBitForBit) {
   EXPECT_LT((loose.force - 0.25 * plain.force).norm(), 1e-12 * plain.force.norm());
   // Deposits land only where the geom's leading elements are.
   mem.Reset(s.data());
-  GeomDeposit(elements, motion, 0, mem, s.data(), 1e-3, 0, 0);
+  SweptZone zone;
+  GeomDeposit(elements, motion, 0, mem, s.data(), 1e-3, 0, 0, &zone);
   double total = 0;
   for (long long c = 0; c < mem.cells(); ++c) total += mem.Disturbance(s.data(), c, 0);
   EXPECT_GT(total, 0);
