@@ -395,6 +395,7 @@ void Granular::Reset(const mjModel* m, mjtNum* plugin_state, int instance) const
 void Granular::AdvanceMemory(const mjModel* m, mjData* d) {
   using RowMatrix = Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>;
   const double h = surface_height_, dt = m->opt.timestep;
+  SweptZone zone;  // what the current body swept (memory_spread > 0)
   for (size_t i = 0; i < geoms_.size(); ++i) {
     const TaggedGeom& tg = geoms_[i];
     const int g = tg.geom;
@@ -422,17 +423,24 @@ void Granular::AdvanceMemory(const mjModel* m, mjData* d) {
         band_->Advance(u, mju_norm3(vel + 3) * dt, deepest);
       }
     }
-    if (!memory_ || !(depth > 0)) continue;
-    GeomMotion motion;
-    motion.position = pos;
-    motion.rotation = Eigen::Map<const RowMatrix>(d->geom_xmat + 9 * g);
-    mjtNum vel[6];
-    mj_objectVelocity(m, d, mjOBJ_GEOM, g, vel, 0);
-    motion.angular_velocity = Eigen::Map<const Eigen::Vector3d>(vel);
-    motion.linear_velocity = Eigen::Map<const Eigen::Vector3d>(vel + 3);
-    if (!motion.linear_velocity.allFinite() || !motion.angular_velocity.allFinite()) continue;
-    GeomDeposit(tg.elements, motion, h, *memory_, d->plugin_state + memory_adr_, dt, d->time,
-                tg.body_slot);
+    if (!memory_) continue;
+    double* state = d->plugin_state + memory_adr_;
+    if (depth > 0) {
+      GeomMotion motion;
+      motion.position = pos;
+      motion.rotation = Eigen::Map<const RowMatrix>(d->geom_xmat + 9 * g);
+      mjtNum vel[6];
+      mj_objectVelocity(m, d, mjOBJ_GEOM, g, vel, 0);
+      motion.angular_velocity = Eigen::Map<const Eigen::Vector3d>(vel);
+      motion.linear_velocity = Eigen::Map<const Eigen::Vector3d>(vel + 3);
+      if (motion.linear_velocity.allFinite() && motion.angular_velocity.allFinite()) {
+        GeomDeposit(tg.elements, motion, h, *memory_, state, dt, d->time, tg.body_slot, &zone);
+      }
+    }
+    if (i + 1 == geoms_.size() || geoms_[i + 1].body != tg.body) {  // the body's last geom
+      zone.Deposit(*memory_, state, d->time, tg.body_slot);
+      zone = SweptZone();
+    }
   }
 }
 
