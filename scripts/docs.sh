@@ -28,6 +28,8 @@ ffmpeg -v error -y -i results/render/sandbot.png -q:v 3 docs/figures/sandbot_ren
 ./build/bin/terradyn_drag --mode alpha --distance 0.03 --out results/drag
 .venv/bin/python scripts/plot_drag.py results/drag --docs docs/figures
 ./build/bin/terradyn_swimmer --mode all --resume no --out results/swimmer
+./build/bin/terradyn_swimmer --model rft --out results/swimmer/rft
+./build/bin/terradyn_swimmer --model yield --out results/swimmer/yield
 .venv/bin/python scripts/plot_swimmer.py results/swimmer --docs docs/figures
 ./build/bin/terradyn_drag --mode phi --dilatancy on --distance 0.3 --out results/drag_dilatancy
 .venv/bin/python scripts/plot_memory.py results --docs docs/figures

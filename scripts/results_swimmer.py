@@ -201,6 +201,34 @@ def swimmer_section(results):
         f"{'match (overshoots 0.5)' if mono and rising[-1]['eta'] > 0.55 else 'match' if mono else 'miss'}"
         f" | `rft3d`, `plastic_6mm`, fixed length and mass |",
         "",
+    ]
+    others = []
+    for model in ("rft", "yield"):
+        path = folder / model / "run.csv"
+        if path.exists():
+            others.append((model, _num(_rows(path))[0]))
+    if others:
+        lines += [
+            "",
+            "The other force laws on the same robot (1 Hz, 7 segments, `terradyn_swimmer --model`):",
+            "",
+            "| model | η | speed (cm/s) | centre-of-mass rise (mm per cycle) |",
+            "|---|---|---|---|",
+        ]
+        if at7:
+            lines.append(f"| `rft3d` | {at7['eta']:.3f} | {100 * at7['speed_m_s']:.1f} | "
+                         f"{1e3 * at7['rise_m'] / 2:+.1f} |")
+        for model, r in others:
+            lines.append(f"| `{model}` | {r['eta']:.3f} | {100 * r['speed_m_s']:.1f} | "
+                         f"{1e3 * r['rise_m'] / 2:+.1f} |")
+        lines += [
+            "",
+            "The robot's 0.34 lies between the laws: the prediction depends on the law more than on",
+            "any setting. `rft3d` is the one used above because it needs no per-medium constants",
+            "and gets the lift signs of Fig. 4A right.",
+        ]
+    lines += [
+        "",
         "Settings check (1 Hz, 7 segments): a 0.25 ms step gives η = 0.487 (+2%), 2.5 mm elements",
         "0.477 (unchanged). Why η is higher than the robot's is not established; likely: resistive",
         "force theory has no memory, so every segment pushes on undisturbed grains, where the DEM",
