@@ -11,10 +11,12 @@
 //   D0, z0  D and z as they were when that visit began (relaxed to T).
 // The state lives in the caller's array (the plugin's plugin_state): kStatePerCell per cell.
 //
-// Deposit: an element moving into the grains sweeps the volume dA (n.v) dt; the cell it lies in
-// gains D += gain dA (n.v) dt / (cell^2 max(depth, cell)), the share of the cell's grains down to
-// that depth it displaced (gain 1: the grains an intruder passes through are loosened, no more
-// [assumed]); capped at 1. z becomes the deepest disturbed depth.
+// Deposit: an element moving into the grains sweeps the volume dA (n.v) dt. With spread = 0 the
+// cell it lies in gains D += gain dA (n.v) dt / (cell^2 max(depth, cell)), the share of the
+// cell's grains down to that depth it displaced (gain 1: the grains an intruder passes through
+// are loosened, no more [assumed]). With spread > 0 an intruder's whole swept volume of the step
+// is spread evenly over a disk (DepositDisk): where it swept plus spread x its depth, the zone a
+// failure wedge in front of it reaches. D is capped at 1; z becomes the deepest disturbed depth.
 //
 // Read: an element at depth d in a cell with disturbance D feels its traction scaled by
 //   s = 1 - w (1 - r),  w = D(t) min(1, max(0, (z - d) / fade + 1/2)),
