@@ -60,12 +60,12 @@ void Describe(const Setup& s) {
       "  robot: %d segments, %.3g m long, %.3g x %.3g m cross-section, %.3g kg, mid-plane %.3g m "
       "deep in %s, model %s\n",
       p.segments, p.length, p.width, p.height, p.mass, p.depth, p.medium.c_str(), p.model.c_str());
+  char head[32] = "flat (box)";
+  if (p.head_alpha != 0) std::snprintf(head, sizeof(head), "wedge %g deg", p.head_alpha);
   std::printf(
       "  wave: %.3g on the body, A/lambda %.3g (tangent amplitude %.1f deg, lambda along the axis "
       "%.3g m), head %s\n",
-      p.waves, p.amplitude, w.theta0 * 180 / 3.14159265358979, w.lambda_x,
-      p.head_alpha == 0 ? "flat (box)"
-                        : ("wedge " + std::to_string(p.head_alpha) + " deg").c_str());
+      p.waves, p.amplitude, w.theta0 * 180 / 3.14159265358979, w.lambda_x, head);
   std::printf("  dt %.3g s, element size %.3g m; %.3g cycles start-up, speed over %.3g cycles\n",
               p.timestep, p.element_size, s.settings.startup_cycles, s.settings.measure_cycles);
   std::fflush(stdout);
@@ -168,8 +168,10 @@ int RunOne(const Setup& s) {
       },
       [rec, &s](const mjModel* m) {
         if (rec && rec->enabled()) {
-          rec->BeginRun(m, std::to_string(s.params.segments) + " segments, " +
-                               std::to_string(s.params.frequency) + " Hz");
+          char label[64];
+          std::snprintf(label, sizeof(label), "%d segments, %g Hz", s.params.segments,
+                        s.params.frequency);
+          rec->BeginRun(m, label);
         }
       });
   if (rec && rec->enabled()) {
