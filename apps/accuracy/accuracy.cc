@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/accuracy/cost_meter.h"
 #include "apps/common/app.h"
 #include "apps/sandbot/sandbot_walk.h"
 #include "plugin/granular/granular.h"
@@ -34,7 +35,7 @@
 namespace terradyn {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = CostMeter::Clock;
 
 constexpr double kG = 9.81;
 // Closely packed poppy seeds (Li 2013 row, plugin/core/medium.cc).
@@ -65,51 +66,6 @@ std::string Scene(const Knobs& k, const std::string& config, const std::string& 
          Num(k.element_size) + "\"/><config key=\"regularization_speed\" value=\"" + Num(k.v_reg) +
          "\"/></instance></plugin></extension><worldbody>" + bodies + "</worldbody></mujoco>";
 }
-
-// Cost of a run, measured step by step: the step with the plugin, and the same state stepped on
-// a shadow mjData of a model copy with passive forces off (mjDSBL_SPRING | mjDSBL_DAMPER skips
-// every passive plugin), interleaved so that both see the same machine load.
-class CostMeter {
- public:
-  explicit CostMeter(const mjModel* m) : off_(mj_copyModel(nullptr, m)) {
-    off_->opt.disableflags |= mjDSBL_SPRING | mjDSBL_DAMPER;
-    shadow_ = mj_makeData(off_);
-    state_.resize(static_cast<size_t>(mj_stateSize(m, mjSTATE_INTEGRATION)));
-  }
-  ~CostMeter() {
-    mj_deleteData(shadow_);
-    mj_deleteModel(off_);
-  }
-  // Steps d once (timed) and the shadow from the same state (timed).
-  void Step(const mjModel* m, mjData* d) {
-    mj_getState(m, d, state_.data(), mjSTATE_INTEGRATION);
-    mj_setState(off_, shadow_, state_.data(), mjSTATE_INTEGRATION);
-    const auto t0 = Clock::now();
-    mj_step(off_, shadow_);
-    const auto t1 = Clock::now();
-    mj_step(m, d);
-    const auto t2 = Clock::now();
-    off_seconds_ += std::chrono::duration<double>(t1 - t0).count();
-    on_seconds_ += std::chrono::duration<double>(t2 - t1).count();
-  }
-  // Times a step already taken elsewhere (on_seconds) and steps the shadow from `before`.
-  void Shadow(const std::vector<mjtNum>& before) {
-    mj_setState(off_, shadow_, before.data(), mjSTATE_INTEGRATION);
-    const auto t0 = Clock::now();
-    mj_step(off_, shadow_);
-    off_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
-  }
-  void AddOn(double seconds) { on_seconds_ += seconds; }
-  double on_seconds() const { return on_seconds_; }
-  double off_seconds() const { return off_seconds_; }
-  double share() const { return on_seconds_ > 0 ? 1 - off_seconds_ / on_seconds_ : 0; }
-
- private:
-  mjModel* off_;
-  mjData* shadow_;
-  std::vector<mjtNum> state_;
-  double on_seconds_ = 0, off_seconds_ = 0;
-};
 
 struct Result {
   double value = NAN;      // the family's measured quantity

@@ -490,21 +490,30 @@ void Granular::Compute(const mjModel* m, mjData* d) {
   while (i < geoms_.size()) {
     const int body = geoms_[i].body;
     const Eigen::Map<const Eigen::Vector3d> com(d->xipos + 3 * body);
+    // The whole body above the surface (the sphere about its centre of mass that holds its
+    // tagged geoms, reach_): one comparison for all its geoms, which carry no force.
+    if (com.z() - reach_[static_cast<size_t>(geoms_[i].body_slot)] >= h) {
+      for (; i < geoms_.size() && geoms_[i].body == body; ++i) {
+        if (geoms_[i].wrench.active_elements != 0) geoms_[i].wrench = Wrench();
+      }
+      continue;
+    }
     Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
     bool any = false;
     for (; i < geoms_.size() && geoms_[i].body == body; ++i) {
       TaggedGeom& tg = geoms_[i];
-      tg.wrench = Wrench();
+      if (tg.wrench.active_elements != 0) tg.wrench = Wrench();  // a zero wrench stays zero
       const int g = tg.geom;
-      GeomMotion motion;
-      motion.position = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g);
       // Wholly above the surface: a bound check and nothing else (the bounding sphere, then the
       // elements' box in the geom frame turned into the world: tight for boxes and plates).
-      if (motion.position.z() - m->geom_rbound[g] >= h) continue;
+      const double z = d->geom_xpos[3 * g + 2];
+      if (z - m->geom_rbound[g] >= h) continue;
       const mjtNum* xmat = d->geom_xmat + 9 * g;
       const double reach = std::abs(xmat[6]) * tg.extent.x() + std::abs(xmat[7]) * tg.extent.y() +
                            std::abs(xmat[8]) * tg.extent.z();
-      if (motion.position.z() - reach >= h) continue;
+      if (z - reach >= h) continue;
+      GeomMotion motion;
+      motion.position = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g);
       motion.rotation = Eigen::Map<const RowMatrix>(xmat);
       mjtNum vel[6];  // [angular, linear] at the geom centre, world frame
       mj_objectVelocity(m, d, mjOBJ_GEOM, g, vel, 0);

@@ -1,0 +1,217 @@
+// terradyn_performance: the plugin's cost as ratios measured in one run (docs/performance.md).
+// Every measurement steps the same states twice, interleaved step by step: with the plugin, and
+// on a shadow mjData whose model has passive forces (the plugin with them) disabled.
+//   sandbot   SandBot walking (phi 0.6, omega 16 rad/s): step time with the plugin / without
+//   culling   SandBot lifted so that its lowest leg point is 1 cm above the surface (gravity off,
+//             legs turning): with / without, and with the chassis' bounding sphere reaching the
+//             surface (the case the elements' box test culls)
+//   elements  a half-buried sphere moving obliquely at element sizes 8 to 1 mm: plugin time per
+//             step against the element count (ns per element)
+//   submerged a 10 cm cube lowered through the surface: plugin time against active elements
+//   memory    bytes per element and per mjData
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "apps/accuracy/cost_meter.h"
+#include "apps/common/app.h"
+#include "apps/sandbot/sandbot_walk.h"
+#include "plugin/granular/granular.h"
+
+namespace terradyn {
+namespace {
+
+using Clock = CostMeter::Clock;
+
+std::string Num(double x) {
+  char s[64];
+  std::snprintf(s, sizeof(s), "%.10g", x);
+  return s;
+}
+
+struct Cost {
+  double with = 0, without = 0;  // seconds per step
+  double disabled = 0;           // the same scene with passive forces (the plugin) disabled
+  double ratio() const { return with / without; }
+};
+
+// SandBot's walk (its states recorded), replayed with the plugin and through the robot model
+// without bed or plugin (models/sandbot.xml alone: the same joints, so the same states).
+Cost SandbotWalk(double gravity, double clearance, double seconds_hint, long* steps_out) {
+  std::string error;
+  mjModel* m = sandbot::CompileScene(sandbot::DefaultScene(), {{"phi", "0.6"}}, &error);
+  if (!m) app::Die(error);
+  mjModel* bare = sandbot::CompileScene(sandbot::ModelOnly(), {}, &error);
+  if (!bare) app::Die(error);
+  m->opt.gravity[2] = bare->opt.gravity[2] = -gravity;
+  bare->opt.timestep = m->opt.timestep;
+  sandbot::WalkSettings s;
+  s.clock.omega = 16;
+  s.clearance = clearance;
+  s.startup_periods = 1;
+  s.measure_periods = std::max(1, static_cast<int>(seconds_hint * 16 / (2 * M_PI)));
+  std::vector<mjtNum> states, state(static_cast<size_t>(mj_stateSize(m, mjSTATE_INTEGRATION)));
+  const sandbot::WalkResult w = sandbot::Walk(m, s, [&](const mjModel* mm, mjData* d) {
+    mj_getState(mm, d, state.data(), mjSTATE_INTEGRATION);
+    states.insert(states.end(), state.begin(), state.end());
+  });
+  Cost c;
+  Replay(m, bare, states, 7, &c.with, &c.without);
+  mjModel* off = mj_copyModel(nullptr, m);
+  off->opt.disableflags |= mjDSBL_SPRING | mjDSBL_DAMPER;
+  double with_again = 0;
+  Replay(m, off, states, 7, &with_again, &c.disabled);
+  c.disabled *= c.with / with_again;  // on the first replay's scale
+  mj_deleteModel(off);
+  *steps_out = w.steps;
+  mj_deleteModel(bare);
+  mj_deleteModel(m);
+  return c;
+}
+
+std::string Scene(double element_size, const std::string& bodies) {
+  return "<mujoco><option timestep=\"0.001\" gravity=\"0 0 0\"/><extension><plugin "
+         "plugin=\"terradyn.granular\"><instance name=\"bed\"><config key=\"medium\" "
+         "value=\"poppy_seeds_close\"/><config key=\"model\" value=\"rft\"/><config "
+         "key=\"surface\" value=\"0\"/><config key=\"draw_forces\" value=\"false\"/><config "
+         "key=\"element_size\" value=\"" +
+         Num(element_size) + "\"/></instance></plugin></extension><worldbody>" + bodies +
+         "</worldbody></mujoco>";
+}
+
+// Steps a free body with an imposed velocity (set before each step), best of 3 repeats.
+struct Probe {
+  Cost cost;
+  long elements = 0;
+  double active = 0;  // mean active elements per step
+};
+
+Probe Imposed(const std::string& xml, double z, const double vel[6], int steps) {
+  mjModel* m = app::LoadModelFromText(xml, "performance scene");
+  Probe p;
+  p.cost.with = p.cost.without = INFINITY;
+  for (int repeat = 0; repeat < 3; ++repeat) {
+    mjData* d = mj_makeData(m);
+    d->qpos[2] = z;
+    CostMeter meter(m);
+    double active = 0;
+    for (int i = 0; i < steps; ++i) {
+      // Reset the pose every step so that the depth stays fixed.
+      d->qpos[0] = d->qpos[1] = 0;
+      d->qpos[2] = z;
+      for (int j = 0; j < 6; ++j) d->qvel[j] = vel[j];
+      meter.Step(m, d);
+      const Granular* g = Granular::FromData(m, d, 0);
+      for (const Granular::TaggedGeom& tg : g->geoms()) active += tg.wrench.active_elements;
+    }
+    p.cost.with = std::min(p.cost.with, meter.on_seconds() / steps);
+    p.cost.without = std::min(p.cost.without, meter.off_seconds() / steps);
+    p.elements = Granular::FromData(m, d, 0)->element_count();
+    p.active = active / steps;
+    mj_deleteData(d);
+  }
+  mj_deleteModel(m);
+  return p;
+}
+
+int Main(int argc, char** argv) {
+  app::Options opt("terradyn_performance", {{"out", {"results/performance", "output folder"}}},
+                   argc, argv);
+  const std::string out = opt.Text("out");
+  app::MakeFolder(out);
+  FILE* csv = std::fopen((out + "/performance.csv").c_str(), "w");
+  if (!csv) app::Die("cannot write " + out + "/performance.csv");
+  std::fprintf(csv, "measurement,case,x,with_s_per_step,without_s_per_step,ratio,extra\n");
+  // sandbot rows: extra = seconds per step of the same scene with the plugin disabled.
+
+  // SandBot walking and lifted.
+  long steps = 0;
+  const Cost walk = SandbotWalk(9.81, 0.005, 2.0, &steps);
+  std::printf(
+      "sandbot walking:   with %.1f us, bare robot %.1f us, plugin disabled %.1f us per "
+      "step: x%.2f, x%.2f (%ld steps)\n",
+      1e6 * walk.with, 1e6 * walk.without, 1e6 * walk.disabled, walk.ratio(),
+      walk.with / walk.disabled, steps);
+  std::fprintf(csv, "sandbot,walking,,%.4g,%.4g,%.4f,%.4g\n", walk.with, walk.without, walk.ratio(),
+               walk.disabled);
+  const Cost lifted = SandbotWalk(0, 0.01, 2.0, &steps);
+  std::printf(
+      "sandbot lifted 1 cm (chassis sphere reaches the surface): x%.3f of the bare robot, "
+      "x%.3f of the same scene with the plugin disabled\n",
+      lifted.ratio(), lifted.with / lifted.disabled);
+  std::fprintf(csv, "culling,lifted 1 cm,,%.4g,%.4g,%.4f,%.4g\n", lifted.with, lifted.without,
+               lifted.ratio(), lifted.disabled);
+  const Cost high = SandbotWalk(0, 0.3, 2.0, &steps);
+  std::printf(
+      "sandbot lifted 30 cm (every bounding sphere above): x%.3f of the bare robot, "
+      "x%.3f of the same scene with the plugin disabled\n",
+      high.ratio(), high.with / high.disabled);
+  std::fprintf(csv, "culling,lifted 30 cm,,%.4g,%.4g,%.4f,%.4g\n", high.with, high.without,
+               high.ratio(), high.disabled);
+
+  // Element count: a 2 cm sphere, centre at the surface, moving obliquely.
+  const double vel[6] = {0.1, 0.02, -0.05, 0, 0, 0};
+  for (double h : {0.008, 0.004, 0.002, 0.001}) {
+    const Probe p =
+        Imposed(Scene(h,
+                      "<body><plugin instance=\"bed\"/><freejoint/><geom type=\"sphere\" "
+                      "size=\"0.02\" mass=\"1\"/></body>"),
+                0.0, vel, 300);
+    const double plugin = p.cost.with - p.cost.without;
+    std::printf(
+        "elements %7ld (h %.0f mm): plugin %.1f us/step, %.1f ns per element, "
+        "%.1f ns per active element (%.0f active)\n",
+        p.elements, 1e3 * h, 1e6 * plugin, 1e9 * plugin / static_cast<double>(p.elements),
+        1e9 * plugin / p.active, p.active);
+    std::fprintf(csv, "elements,sphere,%ld,%.4g,%.4g,%.4f,%.1f\n", p.elements, p.cost.with,
+                 p.cost.without, p.cost.ratio(), p.active);
+  }
+  // Submerged fraction: a 10 cm cube (5 mm elements) from just above the surface to buried.
+  for (double depth : {-0.01, 0.0, 0.025, 0.05, 0.075, 0.1, 0.15}) {
+    const Probe p = Imposed(Scene(0.005,
+                                  "<body><plugin instance=\"bed\"/><freejoint/><geom type=\"box\" "
+                                  "size=\"0.05 0.05 0.05\" mass=\"1\"/></body>"),
+                            0.05 - depth, vel, 300);
+    const double plugin = p.cost.with - p.cost.without;
+    std::printf(
+        "cube bottom %5.1f cm deep: %5.0f of %ld elements active, plugin %.1f us/step "
+        "(step x%.2f)\n",
+        1e2 * depth, p.active, p.elements, 1e6 * plugin, p.cost.ratio());
+    std::fprintf(csv, "submerged,cube,%g,%.4g,%.4g,%.4f,%.1f\n", depth, p.cost.with, p.cost.without,
+                 p.cost.ratio(), p.active);
+  }
+
+  // Memory: per element and per mjData (SandBot's default scene).
+  std::string error;
+  mjModel* m = sandbot::CompileScene(sandbot::DefaultScene(), {}, &error);
+  if (!m) app::Die(error);
+  mjData* d = mj_makeData(m);
+  const Granular* g = Granular::FromData(m, d, app::FindPluginInstance(m, kGranularPluginName));
+  const long long n = g->element_count();
+  const size_t per_element = sizeof(SurfaceElement) + (g->draw().forces ? 3 * sizeof(double) : 0);
+  const size_t per_data = static_cast<size_t>(n) * per_element +
+                          g->geoms().size() * sizeof(Granular::TaggedGeom) +
+                          12 * static_cast<size_t>(m->nv) * sizeof(mjtNum) + sizeof(Granular);
+  std::printf(
+      "memory: %zu bytes per element (%zu the element, %zu its force for drawing); "
+      "SandBot: %lld elements, %.0f kB of plugin data per mjData (mjData itself %.0f kB)\n",
+      per_element, sizeof(SurfaceElement), per_element - sizeof(SurfaceElement), n,
+      static_cast<double>(per_data) / 1024.0, static_cast<double>(m->narena + m->nbuffer) / 1024.0);
+  std::fprintf(csv, "memory,sandbot,%lld,,,,%zu bytes per element; %zu bytes per mjData\n", n,
+               per_element, per_data);
+  mj_deleteData(d);
+  mj_deleteModel(m);
+  std::fclose(csv);
+  std::printf("Wrote %s/performance.csv\n", out.c_str());
+  return 0;
+}
+
+}  // namespace
+}  // namespace terradyn
+
+int main(int argc, char** argv) { return terradyn::Main(argc, argv); }
