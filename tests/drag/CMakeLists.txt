@@ -14,3 +14,17 @@ foreach(bad "--mode;fast" "--model;bogus" "--alphas;10,200;--mode;alpha" "--phis
            --out ${CMAKE_CURRENT_BINARY_DIR}/bad)
   set_tests_properties(drag.bad_option_${name} PROPERTIES WILL_FAIL TRUE)
 endforeach()
+
+# scenes/wedge_drag.xml is the rig's scene for a 60 deg wedge under rft3d in plastic_6mm.
+set(wedge_args "--shape;wedge;--alpha;60;--model;rft3d;--medium;plastic_6mm")
+add_test(NAME drag.wedge_scene_is_generated
+         COMMAND ${CMAKE_COMMAND} -DAPP=$<TARGET_FILE:terradyn_drag> "-DARGS=${wedge_args}"
+                 -DWANT=${PROJECT_SOURCE_DIR}/scenes/wedge_drag.xml
+                 -DGOT=${CMAKE_CURRENT_BINARY_DIR}/wedge_drag.xml
+                 -P ${PROJECT_SOURCE_DIR}/tests/swimmer/scene_is_generated.cmake)
+
+add_test(NAME drag.python_wedge_scene
+         COMMAND ${TERRADYN_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_wedge_scene.py)
+set_tests_properties(drag.python_wedge_scene PROPERTIES
+  ENVIRONMENT "TERRADYN_PLUGIN=$<TARGET_FILE:terradyn>;TERRADYN_ROOT=${PROJECT_SOURCE_DIR}")

@@ -1,10 +1,11 @@
-# scenes/swimmer.xml is the generator's default scene: regenerate it and compare byte for byte.
-execute_process(COMMAND ${APP} --write-scene ${GOT} RESULT_VARIABLE rc)
+# A checked-in scene is its generator's: regenerate it (APP ARGS --write-scene GOT) and compare
+# it with WANT byte for byte. ARGS: the generator's options, separated by semicolons.
+execute_process(COMMAND ${APP} ${ARGS} --write-scene ${GOT} RESULT_VARIABLE rc OUTPUT_QUIET)
 if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "terradyn_swimmer --write-scene failed (${rc})")
+  message(FATAL_ERROR "${APP} ${ARGS} --write-scene failed (${rc})")
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WANT} ${GOT} RESULT_VARIABLE diff)
 if(NOT diff EQUAL 0)
   message(FATAL_ERROR "${WANT} differs from the generator's scene ${GOT}; regenerate it with "
-                      "terradyn_swimmer --write-scene scenes/swimmer.xml")
+                      "${APP} ${ARGS} --write-scene ${WANT}")
 endif()
