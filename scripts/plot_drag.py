@@ -88,7 +88,8 @@ def main():
     except (OSError, KeyError, ValueError) as e:
         sys.exit(f"plot_drag: error: {e}")
     if not outs:
-        sys.exit(f"plot_drag: error: no mean_drag_vs_phi.csv or wedge_vs_alpha.csv in {args.results}")
+        sys.exit("plot_drag: error: no mean_drag_vs_phi.csv or wedge_vs_alpha.csv in "
+                 f"{args.results}")
     print("Wrote " + " and ".join(str(p) for p in outs))
     if args.docs:
         args.docs.mkdir(parents=True, exist_ok=True)

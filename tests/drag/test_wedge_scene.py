@@ -1,4 +1,4 @@
-"""scenes/wedge_drag.xml loads the way users load it; the wedge, servo-driven forward, feels drag."""
+"""scenes/wedge_drag.xml loads the way users load it; the wedge, driven forward, feels drag."""
 import os
 
 import mujoco

@@ -6,7 +6,8 @@ import mujoco
 
 def test_swimmer_scene_loads_and_steps():
     mujoco.mj_loadPluginLibrary(os.environ["TERRADYN_PLUGIN"])
-    m = mujoco.MjModel.from_xml_path(os.path.join(os.environ["TERRADYN_ROOT"], "scenes", "swimmer.xml"))
+    m = mujoco.MjModel.from_xml_path(
+        os.path.join(os.environ["TERRADYN_ROOT"], "scenes", "swimmer.xml"))
     d = mujoco.MjData(m)
     assert m.nu == 12  # 6 joints, a position and a velocity servo each
     d.qvel[1] = 0.1  # the head moving sideways: the grains push back
