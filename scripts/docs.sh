@@ -17,6 +17,7 @@ ffmpeg -v error -y -i results/render/penetration.png -q:v 3 docs/figures/penetra
 ./build/bin/terradyn_accuracy --out results/accuracy
 ./build/bin/terradyn_accuracy --stable-step yes --out results/accuracy
 .venv/bin/python scripts/plot_accuracy.py results/accuracy --docs docs/figures
+./build/bin/terradyn_performance --out results/performance
 ./build/bin/terradyn_sandbot --sweep --resume no --out results/sandbot
 ./build/bin/terradyn_sandbot --sensitivity --out results/sandbot
 ./build/bin/terradyn_sandbot --demo --out results/sandbot
