@@ -395,7 +395,7 @@ void Granular::Reset(const mjModel* m, mjtNum* plugin_state, int instance) const
 void Granular::AdvanceMemory(const mjModel* m, mjData* d) {
   using RowMatrix = Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>;
   const double h = surface_height_, dt = m->opt.timestep;
-  SweptZone zone;  // what the current body swept (memory_spread > 0)
+  SweptZone zone;  // what the current geom swept (memory_spread > 0)
   for (size_t i = 0; i < geoms_.size(); ++i) {
     const TaggedGeom& tg = geoms_[i];
     const int g = tg.geom;
@@ -437,10 +437,11 @@ void Granular::AdvanceMemory(const mjModel* m, mjData* d) {
         GeomDeposit(tg.elements, motion, h, *memory_, state, dt, d->time, tg.body_slot, &zone);
       }
     }
-    if (i + 1 == geoms_.size() || geoms_[i + 1].body != tg.body) {  // the body's last geom
-      zone.Deposit(*memory_, state, d->time, tg.body_slot);
-      zone = SweptZone();
-    }
+    // Each geom's zone on its own (a leg's boxes, each at its depth): one zone per body spreads
+    // a leg's shallow and deep sweeps alike over its deepest point's zone, which dilutes the
+    // disturbance near the surface (SandBot then stops collapsing).
+    zone.Deposit(*memory_, state, d->time, tg.body_slot);
+    zone = SweptZone();
   }
 }
 
