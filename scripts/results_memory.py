@@ -197,14 +197,18 @@ def sandbot_memory_section(results):
         "radius (one depth: a failure wedge reaching the surface at 45°), the gain (the swept",
         "volume loosens as much grain) and the cell (1 cm, about a leg's thickness and ten",
         "grains) were chosen first. memory_loosening (0.06, the width of the natural φ range)",
-        "and memory_relax_time (0.2 s) were then picked from a 2 × 2 scan (0.05 / 0.06 and",
-        "0.2 / 0.4 s) on φ = 0.580, 0.600, 0.633 at ω = 8, 16, 24 as the pair closest to the",
-        "paper's Fig. 2B: they are fitted, not measured. With memory only in the cells the legs",
+        "and memory_relax_time (0.2 s) were then picked from scans (0.04–0.06 and 0.1–0.4 s)",
+        "on φ = 0.580, 0.600, 0.633 at ω = 8, 16, 24 as the pair closest to the paper's",
+        "Fig. 2B: they are fitted, not measured. With memory only in the cells the legs",
         "sweep (memory_spread 0) the speeds stay within 1.2% of plain rft (checked at φ = 0.580,",
         "0.600, 0.633 and ω = 8, 16, 24): a leg's footprints do not overlap from one step to the",
         "next, so the zone around them is what matters.",
-        "Known misses: speeds after the collapse are not monotonic in ω (some loose-bed points",
-        "recover a few cm/s at ω = 24–28), the collapsed robot can drift backwards by a few",
-        "mm/s, and the surface height is not displaced (no holes or piles are modelled).",
+        "Known misses: the paper's ratio is about 10×, ours ×" + f"{ratio:.1f}" + "; speeds after",
+        "the collapse are not monotonic in ω (collapsed beds recover a few cm/s at some higher",
+        "ω, and φ = 0.611–0.616 dip and recover), the collapsed robot can drift backwards (down",
+        f"to {100 * min(v.values()):.1f} cm/s, φ = {min(v, key=v.get)[0]:.3f}, ω = "
+        f"{min(v, key=v.get)[1]:g}), the top speed ({100 * top:.1f} cm/s) is still above the "
+        "paper's 30, and the",
+        "surface height is not displaced (no holes or piles are modelled).",
     ]
     return lines
