@@ -1,6 +1,6 @@
 # SandBot: the clock, the model and scene, walks and sweeps (linked with the app's library, which
 # links libterradyn and embeds the scene), and the scene files loaded the way users load them.
-add_executable(sandbot_test sandbot_clock_test.cc sandbot_walk_test.cc)
+add_executable(sandbot_test sandbot_clock_test.cc sandbot_memory_test.cc sandbot_walk_test.cc)
 target_link_libraries(sandbot_test PRIVATE terradyn_sandbot_lib GTest::gtest_main)
 gtest_discover_tests(sandbot_test TEST_PREFIX sandbot.)
 
