@@ -22,13 +22,13 @@
 //   s = 1 - w (1 - r),  w = D(t) min(1, max(0, (z - d) / fade + 1/2)),
 // r the stress ratio of fully loosened to fresh grains (the caller takes it from the medium's phi
 // dependence, see MemoryParams::loosened_ratio), fade = cell / 2 so that an element below the
-// disturbed layer meets fresh grains. D(t) = D exp(-(t - T) / relax_time) (no relaxation when
-// relax_time is infinite). A visit: one intruder's deposits in a cell with no gap longer than
-// `hold`. During its own visit an intruder reads the cell as it was when the visit began (D0, z0):
-// the grains at its leading face are the ones it is pushing into, not the ones it just stirred,
-// and on a grid the two share a cell. Once it has left for longer than `hold` and comes back (a
-// leg re-entering the patch it dug a step ago) it feels everything. Outside the grid the bed is
-// fresh and keeps no memory.
+// disturbed layer meets fresh grains [assumed: a smooth step, about the grid's resolution]. D(t) =
+// D exp(-(t - T) / relax_time) (no relaxation when relax_time is infinite). A visit: one intruder's
+// deposits in a cell with no gap longer than `hold`. During its own visit an intruder reads the
+// cell as it was when the visit began (D0, z0): the grains at its leading face are the ones it is
+// pushing into, not the ones it just stirred, and on a grid the two share a cell. Once it has left
+// for longer than `hold` and comes back (a leg re-entering the patch it dug a step ago) it feels
+// everything. Outside the grid the bed is fresh and keeps no memory.
 //
 // Pure functions of (params, state, arguments): Scale never writes, Deposit writes one cell.
 
@@ -40,6 +40,8 @@
 
 namespace terradyn {
 
+// The plugin sets every field from its keys (plugin/granular/memory_config.h cites each default,
+// all assumed); the defaults here are neutral: no relaxation, no zone beyond the swept cells.
 struct MemoryParams {
   double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // m, the grid's rectangle
   double cell = 0.01;                                 // m, cell size

@@ -20,11 +20,13 @@
 
 namespace terradyn {
 
+// Defaults: phi_c 0.605, glass beads (Gravish 2010); the others [assumed], see above and
+// plugin/granular/memory_config.h (the plugin sets every field).
 struct ShearBandParams {
   double phi = 0;               // the medium's volume fraction
   double phi_c = 0.605;         // onset of dilatancy
   double amplitude_gain = 20;   // A per unit phi - phi_c
-  double max_amplitude = 0.9;   // A never exceeds this (the force stays positive)
+  double max_amplitude = 0.9;   // A never exceeds this, so the force stays positive [assumed]
   double period_per_depth = 1;  // the period's displacement over the intruder's depth
 };
 

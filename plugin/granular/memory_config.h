@@ -14,19 +14,29 @@
 
 namespace terradyn {
 
-// Defaults of the keys (justified in plugin/granular/README.md).
+// Defaults of the keys (justified in plugin/granular/README.md). All but critical_phi are
+// assumptions, no source measured them:
+// cell: about a SandBot leg's thickness and ten 1 mm poppy seeds [assumed].
 inline constexpr double kDefaultMemoryCell = 0.01;  // m
-// Volume fraction lost by fully disturbed grains [assumed; see README.md beside this file].
+// Volume fraction lost by fully disturbed grains: the width of the natural range 0.58-0.64
+// (seed paper); with the relaxation time, chosen on SandBot's sweep (docs/results.md) [assumed].
 inline constexpr double kDefaultMemoryLoosening = 0.06;
-inline constexpr double kDefaultMemoryRelaxTime = 0.2;  // s [assumed; README.md]
+// Fluidised grains settle within a few tenths of a second; chosen on SandBot's sweep [assumed].
+inline constexpr double kDefaultMemoryRelaxTime = 0.2;  // s
+// The swept volume loosens as much grain [assumed].
 inline constexpr double kDefaultMemoryGain = 1;
+// Gaps within one visit: well under a SandBot period (0.22 s at 28 rad/s) [assumed, numerical].
 inline constexpr double kDefaultMemoryHold = 0.05;  // s
-inline constexpr double kDefaultMemorySpread = 1;   // [assumed; README.md]
+// Disturbed zone radius per depth: a failure wedge reaching the surface at 45 degrees [assumed].
+inline constexpr double kDefaultMemorySpread = 1;
 // Onset of dilatancy for poppy seeds: "phi_c ~ 0.60" (seed paper, Fig. 1D; Gravish 2010 measured
 // 0.605 for glass beads).
 inline constexpr double kDefaultCriticalPhi = 0.60;
-inline constexpr double kDefaultDilatancyAmplitude = 20;  // per unit phi - phi_c [assumed]
-inline constexpr double kDefaultDilatancyPeriod = 1;      // displacement per depth [assumed]
+// Gravish 2010's amplitudes and periods were not recovered (physics reference, section 10):
+// +-40% at phi = 0.62 ("large oscillations", seed paper Fig. 1D) [assumed], and a period of one
+// intruder depth (the shear-band spacing scales with depth) [assumed].
+inline constexpr double kDefaultDilatancyAmplitude = 20;  // per unit phi - phi_c
+inline constexpr double kDefaultDilatancyPeriod = 1;      // displacement per depth
 // Refuse memory grids with more cells than this (state size).
 inline constexpr long long kMaxMemoryCells = 4000000;
 
