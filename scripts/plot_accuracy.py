@@ -14,7 +14,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-FAMILIES = ["penetration", "drag", "lift", "sandbot"]
+FAMILIES = ["penetration", "drag", "lift", "sandbot", "swimmer"]
 MARKERS = {"default": "*", "element_size": "o", "timestep": "s", "regularization_speed": "^"}
 COLOURS = {"Euler": "tab:blue", "implicitfast": "tab:orange", "RK4": "tab:green"}
 

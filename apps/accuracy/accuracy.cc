@@ -13,6 +13,8 @@
 //                through 3 mm glass beads (rft3d): lift against the finest run (0.5 mm)
 //   sandbot      SandBot's speed (phi 0.6, omega 16 rad/s, rft): against the finest run (2.5 mm
 //                elements, 0.25 ms), whose convergence rows are in the table
+//   swimmer      the sand swimmer's wave efficiency eta (apps/swimmer defaults, around its 0.5 ms):
+//                against the finest run (2.5 mm, 0.25 ms)
 // With --stable-step it instead bisects, per stiff case, the largest time step that keeps the
 // motion stable and prints it next to the plugin's estimate (plugin/granular/README.md).
 
@@ -30,6 +32,7 @@
 #include "apps/accuracy/cost_meter.h"
 #include "apps/common/app.h"
 #include "apps/sandbot/sandbot_walk.h"
+#include "apps/swimmer/swimmer_model.h"
 #include "plugin/granular/granular.h"
 
 namespace terradyn {
@@ -222,6 +225,44 @@ Result Sandbot(const Knobs& k) {
   return r;
 }
 
+// The sand swimmer (apps/swimmer, its defaults: 7 segments in 6 mm plastic spheres, rft3d, 1 Hz,
+// 0.5 ms): wave efficiency eta. Cost: the swim's wall time; the plugin's share from every tenth
+// state replayed with and without passive forces (the plugin) disabled.
+Result SwimmerEta(const Knobs& k) {
+  swimmer::SwimmerParams p;
+  p.timestep = k.timestep;
+  p.element_size = k.element_size;
+  p.regularization_speed = k.v_reg;
+  mjModel* m = app::LoadModelFromText(swimmer::SwimmerScene(p), "swimmer");
+  m->opt.integrator = k.integrator == "Euler" ? mjINT_EULER
+                      : k.integrator == "RK4" ? mjINT_RK4
+                                              : mjINT_IMPLICITFAST;
+  swimmer::SwimSettings s;
+  s.sample_every = 0;
+  std::vector<mjtNum> states, state(static_cast<size_t>(mj_stateSize(m, mjSTATE_INTEGRATION)));
+  long n = 0;
+  const auto t0 = Clock::now();
+  const swimmer::SwimResult w = swimmer::SwimModel(m, p, s, [&](const mjModel* mm, mjData* d) {
+    if (n++ % 10 == 0) {
+      mj_getState(mm, d, state.data(), mjSTATE_INTEGRATION);
+      states.insert(states.end(), state.begin(), state.end());
+    }
+  });
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  mjModel* off = mj_copyModel(nullptr, m);
+  off->opt.disableflags |= mjDSBL_SPRING | mjDSBL_DAMPER;
+  double with = 0, without = 0;
+  Replay(m, off, states, 1, &with, &without);
+  Result r;
+  r.finite = w.finite;
+  r.value = w.eta;
+  r.wall_per_sim_s = wall / (static_cast<double>(n) * k.timestep);
+  r.plugin_share = 1 - without / with;
+  mj_deleteModel(off);
+  mj_deleteModel(m);
+  return r;
+}
+
 // --- sweeps ------------------------------------------------------------------------------------
 
 struct Family {
@@ -231,11 +272,12 @@ struct Family {
   std::vector<double> element_sizes, timesteps, v_regs;
   std::vector<std::string> integrators;
   Knobs reference;  // for converged references
+  Knobs base = {};  // the family's own defaults, around which the knobs are swept
 };
 
 void RunFamily(const Family& f, const std::string& out) {
   std::vector<std::pair<std::string, Knobs>> runs;
-  const Knobs base;
+  const Knobs& base = f.base;
   runs.emplace_back("default", base);
   for (double h : f.element_sizes) {
     Knobs k = base;
@@ -379,11 +421,12 @@ void StableStep(const std::string& out) {
 }
 
 int Main(int argc, char** argv) {
-  app::Options opt("terradyn_accuracy",
-                   {{"out", {"results/accuracy", "output folder"}},
-                    {"families", {"penetration,drag,lift,sandbot", "comma-separated families"}},
-                    {"stable-step", {"no", "yes: bisect the largest stable step instead"}}},
-                   argc, argv);
+  app::Options opt(
+      "terradyn_accuracy",
+      {{"out", {"results/accuracy", "output folder"}},
+       {"families", {"penetration,drag,lift,sandbot,swimmer", "comma-separated families"}},
+       {"stable-step", {"no", "yes: bisect the largest stable step instead"}}},
+      argc, argv);
   const std::string out = opt.Text("out");
   app::MakeFolder(out);
   if (opt.Text("stable-step") == "yes") {
@@ -396,6 +439,11 @@ int Main(int argc, char** argv) {
   Knobs fine_sandbot;
   fine_sandbot.element_size = 0.0025;
   fine_sandbot.timestep = 0.00025;
+  Knobs swimmer_base;  // apps/swimmer's own time step
+  swimmer_base.timestep = 0.0005;
+  Knobs fine_swimmer = swimmer_base;
+  fine_swimmer.element_size = 0.0025;
+  fine_swimmer.timestep = 0.00025;
   const std::vector<Family> families = {
       {"penetration",
        Penetration,
@@ -422,6 +470,15 @@ int Main(int argc, char** argv) {
        {1e-4, 1e-2},
        {"implicitfast"},
        fine_sandbot},
+      {"swimmer",
+       SwimmerEta,
+       false,
+       {0.0025, 0.01, 0.02},
+       {2.5e-4, 1e-3, 2e-3},
+       {1e-4, 1e-2},
+       {"implicitfast"},
+       fine_swimmer,
+       swimmer_base},
   };
   std::string wanted = "," + opt.Text("families") + ",";
   for (const Family& f : families) {
