@@ -308,7 +308,7 @@ def sandbot_section(results):
         "in the law depends on speed, so what sublinearity there is comes from the robot's own",
         "dynamics (inertia, servo lag), not from the medium. The paper's",
         "collapse is rotary walking turning into swimming when legs re-enter grains disturbed by",
-        "the previous step; without a memory of disturbance (a later issue) the model cannot",
+        "the previous step; without a memory of disturbance (with it: the section below) the model cannot",
         "produce it, and the top speed is not capped by it. Nothing was tuned to match: leg size,",
         "chassis, hip layout, servo gains and the clock were chosen before the sweep, as",
         "RHex-class guesses, and are listed as assumptions.",

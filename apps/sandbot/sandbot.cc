@@ -203,7 +203,7 @@ int Demo(const Setup& s, std::vector<double> phis, const std::vector<double>& om
       "\nSeed paper, Fig. 2B (Li et al. 2009): faster on more closely packed seeds (here: %s);\n"
       "about 10x between phi 0.600 and 0.633 at 16 rad/s, and a collapse to ~1 cm/s on loose\n"
       "seeds at high omega, which needs a medium with memory of disturbed grains (plain RFT has\n"
-      "none): see docs/results.md.\nWrote %s/demo.csv\n",
+      "none; --memory on turns it on): see docs/results.md.\nWrote %s/demo.csv\n",
       ratio > 1 ? "yes" : "NO", s.out.c_str());
   return ratio > 1 ? 0 : 1;
 }

@@ -165,6 +165,41 @@ TEST(MediumMemory, GeomForceOnAFreshBedIsTheMemorylessForceBitForBit) {
   EXPECT_GT(total, 0);
 }
 
+TEST(MediumMemory, SweptZoneSpreadsAroundWhereTheGeomSwept) {
+  MemoryParams p = Params();
+  p.spread = 1;
+  const MediumMemory mem(p);
+  std::vector<double> s(static_cast<size_t>(mem.StateSize()));
+  mem.Reset(s.data());
+  // A 2 cm x 2 cm horizontal plate, its bottom 3 cm deep, pushed down at 0.1 m/s for 1 ms.
+  std::vector<SurfaceElement> elements;
+  std::string error;
+  ShapeSpec spec;
+  spec.shape = Shape::kBox;
+  spec.size = Eigen::Vector3d(0.01, 0.01, 0.001);
+  ASSERT_TRUE(Discretize(spec, 0.005, &elements, &error)) << error;
+  GeomMotion motion;
+  motion.position = Eigen::Vector3d(0.02, 0.005, -0.029);
+  motion.linear_velocity = Eigen::Vector3d(0, 0, -0.1);
+  SweptZone zone;
+  GeomDeposit(elements, motion, 0, mem, s.data(), 1e-3, 0, 0, &zone);
+  for (double v : s) ASSERT_TRUE(v == 0 || v == -1);  // spread > 0: nothing written yet
+  EXPECT_NEAR(zone.volume, 4e-4 * 0.1 * 1e-3, 1e-15);
+  EXPECT_NEAR(zone.deepest, 0.03, 1e-12);
+  zone.Deposit(mem, s.data(), 0, 0);
+  // Radius: the swept centres' farthest corner (0.75 cm in x and y) plus one depth (3 cm).
+  const double radius = std::hypot(0.0075, 0.0075) + 0.03;
+  double total = 0;
+  for (long long c = 0; c < mem.cells(); ++c) {
+    const double d = mem.Disturbance(s.data(), c, 0);
+    total += d * 1e-4 * 0.03;
+    const double cx = -0.1 + (static_cast<double>(c % mem.nx()) + 0.5) * 0.01 - 0.02;
+    const double cy = -0.05 + (static_cast<double>(c / mem.nx()) + 0.5) * 0.01 - 0.005;
+    EXPECT_EQ(d > 0, std::hypot(cx, cy) <= radius) << c;
+  }
+  EXPECT_NEAR(total, zone.volume, 1e-18);
+}
+
 TEST(ShearBand, SmoothAtAndBelowTheCriticalPacking) {
   for (double phi : {0.58, 0.60, 0.605}) {
     ShearBandParams p;
