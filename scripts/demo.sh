@@ -2,7 +2,8 @@
 # The main job: set-up (if needed), then (1) the penetration experiment of the seed paper's
 # Fig. 1C on the embedded default scene, printing the measured force law next to the paper's and
 # writing CSV and a PNG plot under results/penetration/; (2) SandBot walking on loosely and
-# closely packed poppy seeds (Fig. 2B), printing the two speeds and their ratio, then rendering
+# closely packed poppy seeds (Fig. 2B), printing the two speeds and their ratio, without and with
+# medium memory (the loose bed collapses to swimming with it), then rendering
 # both walks one after the other into results/sandbot/demo.mp4 (2.5 s each) and a still.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -13,6 +14,8 @@ echo "[terradyn demo] running build/bin/terradyn_penetration"
 .venv/bin/python scripts/plot_penetration.py results/penetration
 echo "[terradyn demo] running build/bin/terradyn_sandbot --demo"
 ./build/bin/terradyn_sandbot --demo --out results/sandbot
+echo "[terradyn demo] running build/bin/terradyn_sandbot --demo --memory on (medium memory)"
+./build/bin/terradyn_sandbot --demo --memory on --out results/sandbot_memory
 echo "[terradyn demo] rendering SandBot (off-screen, EGL): terradyn_sandbot --demo --video ..."
 ./build/bin/terradyn_sandbot --demo --out results/sandbot --threads 1 \
   --video results/sandbot/demo.mp4 --still results/sandbot/demo.png --size 640x480 \
