@@ -211,4 +211,53 @@ def sandbot_memory_section(results):
         "paper's 30, and the",
         "surface height is not displaced (no holes or piles are modelled).",
     ]
+    sens_path = folder / "sensitivity.csv"
+    if sens_path.exists():
+        sens = _read(sens_path)
+        names = list(dict.fromkeys(r["variant"] for r in sens))
+        get = {(r["variant"], float(r["phi"])): float(r["speed_m_s"]) for r in sens}
+        what = {r["variant"]: r["description"] for r in sens}
+        sphis = sorted({float(r["phi"]) for r in sens})
+        lo, hi = sphis[0], sphis[-1]
+        omega = float(sens[0]["omega_rad_s"])
+        lines += [
+            "",
+            f"### With memory, one assumption or setting changed at a time (ω = {omega:g} rad/s)",
+            "",
+            "`terradyn_sandbot --sensitivity --memory on`: the variants of the plain sensitivity "
+            "study, and",
+            "the memory keys one at a time.",
+            "",
+            "![SandBot sensitivity with memory](figures/sandbot_memory_sensitivity.png)",
+            "",
+            f"| variant | what changes | v at φ = {lo:.3f} (cm/s) | v at φ = {hi:.3f} (cm/s) | "
+            "ratio |",
+            "|---|---|---|---|---|",
+        ]
+        ratios = {}
+        for n in names:
+            a_, b_ = get.get((n, lo)), get.get((n, hi))
+            if a_ is None or b_ is None:
+                continue
+            ratios[n] = b_ / a_ if a_ > 0 else float("inf")
+            lines.append(f"| `{n}` | {what[n]} | {100 * a_:.1f} | {100 * b_:.1f} | "
+                         f"×{ratios[n]:.1f} |")
+        collapsed = [n for n in names if (n, lo) in get and get[(n, lo)] < 0.05]
+        lines += [
+            "",
+            f"The loose bed (φ = {lo:.3f}) collapses below 5 cm/s in {len(collapsed)} of "
+            f"{len(ratios)} variants; the",
+            "ratio spans ×" + f"{min(ratios.values()):.1f} to ×{max(ratios.values()):.1f}. "
+            "The collapse is not robust to everything, and",
+            "the table says to what: it needs the chassis to feel the grains (untagged, the",
+            "legs alone keep walking), it goes with the loosening (0.04 walks, 0.05 half",
+            "collapses), the relaxation time (0.1 s half collapses) and the zone (swept cells",
+            "only walks; a zone of two depths dilutes the disturbance and walks slowly); and it",
+            "depends on",
+            "the grid: 5 mm cells agree with 1 cm, 2 cm cells do not collapse (too coarse for a",
+            "2 cm wide leg). The collapse holds at a 0.25 ms step and weakens at 4 ms (numbers",
+            "above). The plain study's clock and leg variants move the loose-bed speed",
+            "between collapse and a slow walk: the clock decides how soon a leg returns to",
+            "grains it disturbed.",
+        ]
     return lines

@@ -444,7 +444,26 @@ std::vector<Variant> Variants() {
       {"vreg_10mm_s",
        "regularization speed 10 mm/s (numerical check)",
        {{"regularization_speed", "0.01"}}},
+      // Medium memory's assumed and fitted keys, one at a time (only with --memory on).
+      {"memory_relax_0.1s", "memory: relaxation time 0.1 s", {{"memory_relax_time", "0.1"}}},
+      {"memory_relax_0.4s", "memory: relaxation time 0.4 s", {{"memory_relax_time", "0.4"}}},
+      {"memory_loosening_0.04", "memory: loosening 0.04", {{"memory_loosening", "0.04"}}},
+      {"memory_loosening_0.05", "memory: loosening 0.05", {{"memory_loosening", "0.05"}}},
+      {"memory_spread_0.5", "memory: zone radius 0.5 depth", {{"memory_spread", "0.5"}}},
+      {"memory_spread_2", "memory: zone radius 2 depths", {{"memory_spread", "2"}}},
+      {"memory_spread_0", "memory: swept cells only", {{"memory_spread", "0"}}},
+      {"memory_gain_3", "memory: gain 3", {{"memory_gain", "3"}}},
+      {"memory_cell_5mm", "memory: 5 mm cells", {{"memory_cell", "0.005"}}},
+      {"memory_cell_2cm", "memory: 2 cm cells", {{"memory_cell", "0.02"}}},
   };
+}
+
+// Whether a variant changes a memory_* key (it needs memory on).
+bool ChangesMemory(const Variant& v) {
+  for (const auto& [key, value] : v.config) {
+    if (key.rfind("memory_", 0) == 0) return true;
+  }
+  return false;
 }
 
 int Sensitivity(const Setup& s, const std::vector<double>& phis,
@@ -457,6 +476,10 @@ int Sensitivity(const Setup& s, const std::vector<double>& phis,
   std::vector<const Variant*> used;
   for (const Variant& v : variants) {
     Setup vs = s;
+    bool memory = false;
+    for (const auto& [key, value] : s.overrides)
+      memory = key == "memory" ? value == "true" : memory;
+    if (ChangesMemory(v) && !memory) continue;  // memory variants only with --memory on
     if (!ApplyEdits(v, &vs.scene)) {
       std::printf("  (variant %s skipped: its model edit does not apply to %s)\n", v.name.c_str(),
                   s.scene.label.c_str());
