@@ -104,26 +104,32 @@ void MediumMemory::DepositDisk(double* state, double x, double y, double radius,
   const long long i0 = index(x - radius, p_.x_min, nx_), i1 = index(x + radius, p_.x_min, nx_);
   const long long j0 = index(y - radius, p_.y_min, ny_), j1 = index(y + radius, p_.y_min, ny_);
   const double r2 = radius * radius;
-  const auto inside = [&](long long i, long long j) {
-    const double cx = p_.x_min + (static_cast<double>(i) + 0.5) * p_.cell - x;
+  // Row j's cells with centres inside the disk form one run [*lo, *hi] (empty if *lo > *hi).
+  const auto row = [&](long long j, long long* lo, long long* hi) {
     const double cy = p_.y_min + (static_cast<double>(j) + 0.5) * p_.cell - y;
-    return cx * cx + cy * cy <= r2;
+    *lo = 1;
+    *hi = 0;
+    if (cy * cy > r2) return;
+    const double half = std::sqrt(r2 - cy * cy);
+    *lo = std::max(i0, static_cast<long long>(std::ceil((x - half - p_.x_min) / p_.cell - 0.5)));
+    *hi = std::min(i1, static_cast<long long>(std::floor((x + half - p_.x_min) / p_.cell - 0.5)));
   };
   long long n = 0;
   for (long long j = j0; j <= j1; ++j) {
-    for (long long i = i0; i <= i1; ++i) n += inside(i, j) ? 1 : 0;
+    long long lo, hi;
+    row(j, &lo, &hi);
+    n += std::max(0LL, hi - lo + 1);
   }
-  const long long centre = CellAt(x, y);
   if (n == 0) {
-    if (centre >= 0) Deposit(state, x, y, depth, volume, 1, 1, time, id);
+    if (CellAt(x, y) >= 0) Deposit(state, x, y, depth, volume, 1, 1, time, id);
     return;
   }
   const double amount =
       p_.gain * volume / (static_cast<double>(n) * p_.cell * p_.cell * std::max(depth, p_.cell));
   for (long long j = j0; j <= j1; ++j) {
-    for (long long i = i0; i <= i1; ++i) {
-      if (inside(i, j)) AddTo(state, j * nx_ + i, depth, amount, time, id);
-    }
+    long long lo, hi;
+    row(j, &lo, &hi);
+    for (long long i = lo; i <= hi; ++i) AddTo(state, j * nx_ + i, depth, amount, time, id);
   }
 }
 
