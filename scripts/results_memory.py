@@ -112,7 +112,7 @@ def sandbot_memory_section(results):
         "memory_spread 1, memory_gain 1, memory_hold 0.05 s; plugin/granular/README.md says why).",
         "Grains a leg swept are loosened: a cell that is fully disturbed reads the medium at",
         "φ − 0.06 (poppy seeds: α_p linear in φ, so φ = 0.600 drops to 0.12 of its stress,",
-        "0.633 to 0.42, 0.580 to nothing), over a zone reaching one depth around the leg, and",
+        "0.633 to 0.41, 0.580 to nothing), over a zone reaching one depth around the leg, and",
         "recovers with a time constant of 0.2 s.",
         "",
         "![SandBot speed vs omega with memory](figures/sandbot_memory_speed.png)",
