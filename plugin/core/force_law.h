@@ -46,10 +46,13 @@ class ForceLaw {
 
   // The general form: the direction, the leading test and the onset factor come from `motion`
   // (the element's velocity plus the grains' strain velocity, see GeomForce), the dynamic term
-  // from the element's own `velocity`, the onset from `regularization_speed`.
+  // from the element's own `velocity`, the onset from `regularization_speed`. `submerged` is the
+  // share of the element's area below the surface (in [0, 1]): the dynamic term acts on that
+  // share only (H(d) in Agarwal et al. 2021), while the quasi-static part already carries it
+  // through the effective depth.
   Eigen::Vector3d Traction(const Eigen::Vector3d& normal, const Eigen::Vector3d& motion,
                            const Eigen::Vector3d& velocity, double depth, double normal_spread,
-                           double regularization_speed) const;
+                           double regularization_speed, double submerged = 1) const;
 
   double regularization_speed() const { return v_reg_; }
   const DynamicTerm& dynamic() const { return dynamic_; }

@@ -33,6 +33,28 @@ double TriangleEffectiveDepth(double d0, double d1, double d2) {
   return (d0 + d1 + d2) / 3 - lo * lo * lo / (3 * (mid - lo) * (hi - lo));
 }
 
+double ParallelogramSubmergedShare(double center_depth, double span_u, double span_v) {
+  double a = std::abs(span_u), b = std::abs(span_v);
+  if (a < b) std::swap(a, b);  // a >= b
+  if (center_depth >= a + b) return 1;
+  if (center_depth <= -(a + b)) return 0;
+  const double d = center_depth;
+  if (b <= 1e-6 * a) return std::clamp((d + a) / (2 * a), 0.0, 1.0);
+  // P(d + A + B > 0): the second difference of max(0, x)^2 / 2 over the corners, over 4 a b.
+  const auto r2 = [](double x) { return x > 0 ? x * x / 2 : 0.0; };
+  return std::clamp((r2(d + a + b) - r2(d + a - b) - r2(d - a + b) + r2(d - a - b)) / (4 * a * b),
+                    0.0, 1.0);
+}
+
+double TriangleSubmergedShare(double d0, double d1, double d2) {
+  const double lo = std::min({d0, d1, d2}), hi = std::max({d0, d1, d2});
+  const double mid = d0 + d1 + d2 - lo - hi;
+  if (lo >= 0) return 1;
+  if (hi <= 0) return 0;
+  if (mid <= 0) return hi * hi / ((hi - lo) * (hi - mid));  // the wet corner at `hi`
+  return 1 - lo * lo / ((mid - lo) * (hi - lo));            // all but the dry corner at `lo`
+}
+
 bool LeadingShare(const SurfaceElement& e, const Eigen::Matrix3d& rotation,
                   const Eigen::Vector3d& velocity, Eigen::Vector3d* normal, double* share) {
   *share = 1;
@@ -68,6 +90,7 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
   const Eigen::Matrix3d& R = motion.rotation;
   const Eigen::Vector3d up = R.row(2).transpose();  // world z in the geom frame
   const double surface_depth = surface_height - motion.position.z();
+  const bool dynamic = law.dynamic().lambda > 0;
   for (size_t i = 0; i < elements.size(); ++i) {
     const SurfaceElement& e = elements[i];
     if (element_forces) element_forces[i].setZero();
@@ -83,6 +106,12 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
       if (depth <= -(std::abs(hu) + std::abs(hv))) continue;
       effective = ParallelogramEffectiveDepth(depth, hu, hv);
     }
+    // The dynamic term acts on the submerged share of the area (only computed when it is on).
+    const double submerged =
+        !dynamic     ? 1
+        : e.triangle ? TriangleSubmergedShare(depth + hu + 2 * hv / 3, depth - hu + 2 * hv / 3,
+                                              depth - 4 * hv / 3)
+                     : ParallelogramSubmergedShare(depth, hu, hv);
     if (!(effective > 0)) continue;
     const Eigen::Vector3d r = R * e.center;
     Eigen::Vector3d n = R * e.normal;
@@ -90,11 +119,14 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
     const Eigen::Vector3d m = v + strain_velocity;  // direction of motion against the grains
     double share = 1;
     if (e.normal_spread == 0) {
-      if (!(n.dot(m) > 0)) continue;  // flat: trailing (or still) carries no stress
+      // Flat: trailing, still or along the motion (within rounding) carries no stress.
+      const double nm = n.dot(m);
+      if (!(nm > 0) || nm * nm <= kLeadingTolerance * kLeadingTolerance * m.squaredNorm()) continue;
     } else if (!LeadingShare(e, R, m, &n, &share)) {
       continue;
     }
-    Eigen::Vector3d f = law.Traction(n, m, v, effective, e.normal_spread, v_reg) * (e.area * share);
+    Eigen::Vector3d f =
+        law.Traction(n, m, v, effective, e.normal_spread, v_reg, submerged) * (e.area * share);
     if (memory) {
       const Eigen::Vector3d p = motion.position + r;
       f *= memory->memory->Scale(memory->state, p.x(), p.y(), std::max(depth, 0.0), memory->time,

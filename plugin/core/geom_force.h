@@ -46,6 +46,16 @@ double ParallelogramEffectiveDepth(double center_depth, double span_u, double sp
 // exact mean of max(0, depth) over the triangle.
 double TriangleEffectiveDepth(double d0, double d1, double d2);
 
+// Share of the area below the surface (depth > 0) of the same parallelogram and triangle: the
+// derivatives of the effective depths with respect to a uniform shift of depth, exact.
+double ParallelogramSubmergedShare(double center_depth, double span_u, double span_v);
+double TriangleSubmergedShare(double d0, double d1, double d2);
+
+// A flat element leads when n . v > kLeadingTolerance |v|: faces within 1e-9 rad of the motion
+// (meshes that MuJoCo turns into their principal frame leave faces meant to lie along the motion
+// at +-1e-17) trail, instead of switching on and off by rounding with their full stress.
+inline constexpr double kLeadingTolerance = 1e-9;
+
 // Leading-edge rule for one element at world velocity `velocity`: false when it trails. A curved
 // patch that the boundary n . v = 0 crosses leads with the share *share of its area, evaluated at
 // the mean normal of that share (written to *normal, which holds the world normal on entry):

@@ -10,8 +10,10 @@
 #include <cstdio>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "plugin/core/rft_law.h"
 #include "plugin/core/surface_elements.h"
 #include "plugin/core/yield_law.h"
 
@@ -159,6 +161,103 @@ TEST(EffectiveDepth, ContinuousAndIncreasing) {
     ASSERT_LE(d - previous, 1.0000001e-6) << c;  // slope between 0 and 1
     ASSERT_GE(d, std::max(0.0, c)) << c;         // never less than the centre's depth
     previous = d;
+  }
+}
+
+// --- Submerged share ---------------------------------------------------------------------------
+
+// The share of a parallelogram's area below the surface, against a midpoint grid over the element
+// (depth = c + s a + t b for s, t uniform in [-1, 1]), and as the slope of the effective depth.
+TEST(SubmergedShare, ParallelogramAreaFraction) {
+  const int n = 1000;
+  for (const auto& [a, b] : {std::pair{0.01, 0.004}, std::pair{0.003, 0.003}, std::pair{0.005, 0.0},
+                             std::pair{-0.004, 0.007}}) {
+    for (const double c : {-0.02, -0.01, -0.004, 0.0, 0.0021, 0.008, 0.02}) {
+      int wet = 0;
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+          const double s = -1 + (i + 0.5) * 2.0 / n, t = -1 + (j + 0.5) * 2.0 / n;
+          wet += c + s * a + t * b > 0;
+        }
+      }
+      const double share = ParallelogramSubmergedShare(c, a, b);
+      EXPECT_NEAR(share, wet / double(n * n), 2e-3) << a << " " << b << " " << c;
+      const double h = 1e-7;
+      const double slope =
+          (ParallelogramEffectiveDepth(c + h, a, b) - ParallelogramEffectiveDepth(c - h, a, b)) /
+          (2 * h);
+      EXPECT_NEAR(share, slope, 1e-6) << a << " " << b << " " << c;
+    }
+  }
+}
+
+TEST(SubmergedShare, TriangleAreaFraction) {
+  const int n = 1000;
+  for (const auto& [d0, d1, d2] : {std::tuple{0.01, -0.01, 0.002}, std::tuple{-0.01, -0.02, 0.03},
+                                   std::tuple{0.01, 0.02, 0.03}, std::tuple{-0.01, -0.02, -0.03},
+                                   std::tuple{0.0, 0.0, 0.01}, std::tuple{-0.004, 0.004, 0.0}}) {
+    // Barycentric midpoint grid: the lower-left triangles of an n x n grid of the unit square.
+    int wet = 0, all = 0;
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; i + j < n; ++j) {
+        const double u = (i + 1.0 / 3) / n, v = (j + 1.0 / 3) / n;
+        wet += (1 - u - v) * d0 + u * d1 + v * d2 > 0;
+        ++all;
+      }
+    }
+    const double share = TriangleSubmergedShare(d0, d1, d2);
+    EXPECT_NEAR(share, wet / double(all), 3e-3) << d0 << " " << d1 << " " << d2;
+    const double h = 1e-7;
+    const double slope = (TriangleEffectiveDepth(d0 + h, d1 + h, d2 + h) -
+                          TriangleEffectiveDepth(d0 - h, d1 - h, d2 - h)) /
+                         (2 * h);
+    // (at a vertex on the surface the difference straddles a kink: within h / depth)
+    EXPECT_NEAR(share, slope, 2e-5) << d0 << " " << d1 << " " << d2;
+  }
+}
+
+// The dynamic term acts on the submerged area only: a vertical plate whose 1 cm elements the
+// surface cuts through gains exactly lambda rho v^2 w d over its memoryless drag (Agarwal et al.
+// 2021), not that of every element with some area below the surface.
+TEST(GeomForce, DynamicTermActsOnSubmergedAreaOnly) {
+  const DynamicTerm dynamic{1.1, 1000};
+  const RftLaw on(GenericRft(0.2e6), kVReg, dynamic), off(GenericRft(0.2e6), kVReg, {});
+  const double w = 0.04, speed = 2;
+  for (const double d : {0.035, 0.0425, 0.069}) {
+    for (const double yaw : {0.0, 30.0}) {
+      const std::vector<SurfaceElement> elements = Cut(Spec(Shape::kBox, 0.001, w / 2, 0.05), 0.01);
+      GeomMotion motion;
+      motion.rotation = Yaw(yaw);
+      motion.position = Vector3d(0, 0, 0.05 - d);
+      motion.linear_velocity = motion.rotation * Vector3d(speed, 0, 0);
+      const Vector3d extra =
+          GeomForce(elements, motion, 0, on).force - GeomForce(elements, motion, 0, off).force;
+      const Vector3d expected =
+          -dynamic.lambda * dynamic.density * speed * speed * w * d * (motion.rotation.col(0));
+      EXPECT_LE((extra - expected).norm(), 1e-9 * expected.norm()) << d << " " << yaw;
+    }
+  }
+}
+
+// A box moving along one of its axes under rotations that rounding leaves inexact: the faces along
+// the motion (n . v of order 1e-17 |v|) must trail, leaving the front face's elements alone active
+// (before the tolerance, some side faces led at random with their full stress under rft).
+TEST(GeomForce, FacesAlongTheMotionTrailDespiteRounding) {
+  const RftLaw law(GenericRft(0.2e6), kVReg, {});
+  const std::vector<SurfaceElement> elements =
+      Cut(Spec(Shape::kBox, 0.02, 0.015, 0.01), kDefaultElementSize);
+  const int front =
+      static_cast<int>(std::count_if(elements.begin(), elements.end(),
+                                     [](const SurfaceElement& e) { return e.normal.x() > 0.5; }));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  for (int k = 0; k < 200; ++k) {
+    const Vector3d axis = Vector3d(uniform(rng), uniform(rng), uniform(rng)).normalized();
+    GeomMotion motion;
+    motion.rotation = Eigen::AngleAxisd(3 * uniform(rng), axis).toRotationMatrix();
+    motion.position = Vector3d(0, 0, -0.1);
+    motion.linear_velocity = motion.rotation * Vector3d(0.05, 0, 0);
+    EXPECT_EQ(GeomForce(elements, motion, 0, law).active_elements, front) << k;
   }
 }
 
