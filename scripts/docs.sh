@@ -21,8 +21,8 @@ ffmpeg -v error -y -i results/render/penetration.png -q:v 3 docs/figures/penetra
 ./build/bin/terradyn_sandbot --sweep --resume no --out results/sandbot
 ./build/bin/terradyn_sandbot --sensitivity --out results/sandbot
 ./build/bin/terradyn_sandbot --demo --out results/sandbot
-./build/bin/terradyn_sandbot --demo --out results/render --still results/render/sandbot.png \
-  --window 1
+./build/bin/terradyn_sandbot --demo --memory on --out results/render \
+  --still results/render/sandbot.png --window 1
 ffmpeg -v error -y -i results/render/sandbot.png -q:v 3 docs/figures/sandbot_render.jpg
 .venv/bin/python scripts/plot_sandbot.py results/sandbot --docs docs/figures
 ./build/bin/terradyn_drag --out results/drag

@@ -92,6 +92,12 @@ struct Setup {
   int threads = 1;
   std::string out;
   render::Recorder* recorder = nullptr;  // records the demo's walks when rendering is asked for
+  // Whether the overrides turn medium memory on (the last "memory" key wins, as in the plugin).
+  bool MemoryOn() const {
+    bool on = false;
+    for (const auto& [key, value] : overrides) on = key == "memory" ? value == "true" : on;
+    return on;
+  }
 };
 
 mjModel* Compile(const Setup& setup, double phi, const app::Config& extra) {
@@ -199,12 +205,16 @@ int Demo(const Setup& s, std::vector<double> phis, const std::vector<double>& om
   }
   const double ratio = r[1].speed / r[0].speed;
   std::printf("  speed ratio phi %.3f / phi %.3f: %.2f\n", phis[1], phis[0], ratio);
+  const bool memory = s.MemoryOn();
   std::printf(
       "\nSeed paper, Fig. 2B (Li et al. 2009): faster on more closely packed seeds (here: %s);\n"
       "about 10x between phi 0.600 and 0.633 at 16 rad/s, and a collapse to ~1 cm/s on loose\n"
-      "seeds at high omega, which needs a medium with memory of disturbed grains (plain RFT has\n"
-      "none; --memory on turns it on): see docs/results.md.\nWrote %s/demo.csv\n",
-      ratio > 1 ? "yes" : "NO", s.out.c_str());
+      "seeds at high omega (legs re-entering disturbed grains). %s\nWrote %s/demo.csv\n",
+      ratio > 1 ? "yes" : "NO",
+      memory ? "Medium memory is on here;\nits fitted keys and the full sweep: docs/results.md."
+             : "Plain RFT has no memory\nof disturbed grains, so no collapse here (--memory on "
+               "adds it): see docs/results.md.",
+      s.out.c_str());
   return ratio > 1 ? 0 : 1;
 }
 
@@ -476,10 +486,7 @@ int Sensitivity(const Setup& s, const std::vector<double>& phis,
   std::vector<const Variant*> used;
   for (const Variant& v : variants) {
     Setup vs = s;
-    bool memory = false;
-    for (const auto& [key, value] : s.overrides)
-      memory = key == "memory" ? value == "true" : memory;
-    if (ChangesMemory(v) && !memory) continue;  // memory variants only with --memory on
+    if (ChangesMemory(v) && !s.MemoryOn()) continue;  // memory variants only with --memory on
     if (!ApplyEdits(v, &vs.scene)) {
       std::printf("  (variant %s skipped: its model edit does not apply to %s)\n", v.name.c_str(),
                   s.scene.label.c_str());
