@@ -3,16 +3,11 @@ one marker per knob, the Pareto front drawn, the plugin defaults circled.
 
 usage: plot_accuracy.py RESULTS_FOLDER [--docs DOCS_FOLDER]
 """
-import argparse
-import csv
-import shutil
 import sys
-from pathlib import Path
 
-import matplotlib
+import plotting
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+plt = plotting.pyplot()
 
 FAMILIES = ["penetration", "drag", "lift", "sandbot", "swimmer"]
 MARKERS = {"default": "*", "element_size": "o", "timestep": "s", "regularization_speed": "^"}
@@ -30,10 +25,7 @@ def pareto(points):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("results", type=Path)
-    parser.add_argument("--docs", type=Path)
-    args = parser.parse_args()
+    args = plotting.parser(__doc__).parse_args()
     present = [f for f in FAMILIES if (args.results / f"{f}.csv").exists()]
     if not present:
         sys.exit(f"plot_accuracy: error: no family CSV in {args.results}")
@@ -41,8 +33,8 @@ def main():
     if len(present) == 1:
         axes = [axes]
     for ax, family in zip(axes, present):
-        with open(args.results / f"{family}.csv", newline="") as f:
-            rows = [r for r in csv.DictReader(f) if r["finite"] == "1"]
+        rows = [r for r in plotting.read_table(args.results / f"{family}.csv")
+                if r["finite"] == "1"]
         floor = 1e-7
         points = []
         for r in rows:
@@ -65,11 +57,7 @@ def main():
     fig.suptitle("Error against cost (dashed: Pareto front; star: plugin defaults)", fontsize=9)
     fig.tight_layout()
     out = args.results / "accuracy.png"
-    fig.savefig(out)
-    print(f"Wrote {out}")
-    if args.docs:
-        args.docs.mkdir(parents=True, exist_ok=True)
-        shutil.copy(out, args.docs / out.name)
+    plotting.save(fig, out, args.docs)
 
 
 if __name__ == "__main__":

@@ -2,27 +2,18 @@
 
 usage: plot_convergence.py RESULTS_FOLDER [--docs DOCS_FOLDER]
 """
-import argparse
-import csv
-import shutil
 import sys
 from collections import defaultdict
-from pathlib import Path
 
-import matplotlib
+import plotting
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+plt = plotting.pyplot()
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("results", type=Path)
-    parser.add_argument("--docs", type=Path)
-    args = parser.parse_args()
+    args = plotting.parser(__doc__).parse_args()
     try:
-        with open(args.results / "convergence.csv", newline="") as f:
-            rows = list(csv.DictReader(f))
+        rows = plotting.read_table(args.results / "convergence.csv")
     except OSError as e:
         sys.exit(f"plot_convergence: error: {e}")
     cases = list(dict.fromkeys(r["case"] for r in rows))
@@ -46,11 +37,7 @@ def main():
     fig.suptitle("Net force against element size (dotted: default 5 mm; dashed: 1%)", fontsize=9)
     fig.tight_layout()
     out = args.results / "convergence.png"
-    fig.savefig(out)
-    print(f"Wrote {out}")
-    if args.docs:
-        args.docs.mkdir(parents=True, exist_ok=True)
-        shutil.copy(out, args.docs / out.name)
+    plotting.save(fig, out, args.docs)
 
 
 if __name__ == "__main__":

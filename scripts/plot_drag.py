@@ -3,31 +3,21 @@ against phi as an inset (seed paper Fig. 1D), and wedge lift and drag against al
 
 usage: plot_drag.py RESULTS_FOLDER [--docs DOCS_FOLDER]
 """
-import argparse
-import csv
-import shutil
 import sys
 from collections import defaultdict
-from pathlib import Path
 
-import matplotlib
+import plotting
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-
-def read(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+plt = plotting.pyplot()
 
 
 def plot_phi(results):
-    mean = read(results / "mean_drag_vs_phi.csv")
+    mean = plotting.read_table(results / "mean_drag_vs_phi.csv")
     traces = sorted(results.glob("trace_phi_*.csv"))
     fig, ax = plt.subplots(figsize=(6, 4), dpi=120)
     colours = ["tab:blue", "tab:red", "tab:green", "tab:purple"]
     for colour, path in zip(colours, traces):
-        rows = read(path)
+        rows = plotting.read_table(path)
         phi = path.stem.replace("trace_phi_", "")
         ax.plot([100 * float(r["displacement_m"]) for r in rows],
                 [-float(r["force_x_N"]) for r in rows], color=colour, lw=1.5, label=f"φ = {phi}")
@@ -52,7 +42,7 @@ def plot_phi(results):
 
 
 def plot_alpha(results):
-    rows = read(results / "wedge_vs_alpha.csv")
+    rows = plotting.read_table(results / "wedge_vs_alpha.csv")
     by_model = defaultdict(list)
     for r in rows:
         by_model[r["model"]].append((float(r["alpha_deg"]), float(r["drag_N"]), float(r["lift_N"])))
@@ -75,10 +65,7 @@ def plot_alpha(results):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("results", type=Path)
-    parser.add_argument("--docs", type=Path)
-    args = parser.parse_args()
+    args = plotting.parser(__doc__).parse_args()
     outs = []
     try:
         if (args.results / "mean_drag_vs_phi.csv").exists():
@@ -90,11 +77,7 @@ def main():
     if not outs:
         sys.exit("plot_drag: error: no mean_drag_vs_phi.csv or wedge_vs_alpha.csv in "
                  f"{args.results}")
-    print("Wrote " + " and ".join(str(p) for p in outs))
-    if args.docs:
-        args.docs.mkdir(parents=True, exist_ok=True)
-        for p in outs:
-            shutil.copy(p, args.docs / p.name)
+    plotting.publish(outs, args.docs)
 
 
 if __name__ == "__main__":

@@ -3,32 +3,19 @@ against tangent angle (Fig. 4B).
 
 usage: plot_lift.py RESULTS_FOLDER [--docs DOCS_FOLDER]
 """
-import argparse
-import csv
-import shutil
 import sys
 from collections import defaultdict
-from pathlib import Path
 
-import matplotlib
+import plotting
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-
-def read(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+plt = plotting.pyplot()
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("results", type=Path)
-    parser.add_argument("--docs", type=Path)
-    args = parser.parse_args()
+    args = plotting.parser(__doc__).parse_args()
     try:
-        lift = read(args.results / "lift.csv")
-        stress = read(args.results / "plate_stress.csv")
+        lift = plotting.read_table(args.results / "lift.csv")
+        stress = plotting.read_table(args.results / "plate_stress.csv")
     except OSError as e:
         sys.exit(f"plot_lift: error: {e}")
 
@@ -74,11 +61,7 @@ def main():
     fig.tight_layout()
     out_b = args.results / "plate_stress.png"
     fig.savefig(out_b)
-    print(f"Wrote {out_a} and {out_b}")
-    if args.docs:
-        args.docs.mkdir(parents=True, exist_ok=True)
-        for p in (out_a, out_b):
-            shutil.copy(p, args.docs / p.name)
+    plotting.publish([out_a, out_b], args.docs)
 
 
 if __name__ == "__main__":

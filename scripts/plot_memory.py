@@ -6,25 +6,15 @@ usage: plot_memory.py RESULTS_FOLDER [--docs DOCS_FOLDER]
 Reads RESULTS_FOLDER/drag_dilatancy/{trace_phi_*.csv, mean_drag_vs_phi.csv}; writes
 drag_dilatancy.png there (and copies it into DOCS_FOLDER).
 """
-import argparse
-import csv
-import shutil
 import sys
-from pathlib import Path
 
-import matplotlib
+import plotting
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-
-def read(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+plt = plotting.pyplot()
 
 
 def drag_figure(folder, out, width, depth):
-    means = read(folder / "mean_drag_vs_phi.csv")
+    means = plotting.read_table(folder / "mean_drag_vs_phi.csv")
     traces = sorted(folder.glob("trace_phi_*.csv"))
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(9.6, 4.0), dpi=120,
                                  gridspec_kw={"width_ratios": [1.6, 1]})
@@ -32,7 +22,7 @@ def drag_figure(folder, out, width, depth):
     alpha_d = {float(r["phi"]): float(r["alpha_d_medium_N_per_m3"]) for r in means}
     for k, path in enumerate(traces):
         phi = float(path.stem.split("_")[-1])
-        rows = read(path)
+        rows = plotting.read_table(path)
         x = [100 * float(r["displacement_m"]) for r in rows]
         f = [-float(r["force_x_N"]) for r in rows]
         c = colors.get(k, None)
@@ -63,9 +53,7 @@ def drag_figure(folder, out, width, depth):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("results", type=Path)
-    parser.add_argument("--docs", type=Path)
+    parser = plotting.parser(__doc__)
     parser.add_argument("--width", type=float, default=0.0381, help="plate width, m")
     parser.add_argument("--depth", type=float, default=0.0698, help="plate depth, m")
     args = parser.parse_args()
@@ -75,10 +63,7 @@ def main():
         drag_figure(folder, out, args.width, args.depth)
     except (OSError, ValueError, KeyError) as e:
         sys.exit(f"plot_memory: error: cannot read the CSV files in {folder}: {e}")
-    print(f"Wrote {out}")
-    if args.docs:
-        args.docs.mkdir(parents=True, exist_ok=True)
-        shutil.copy(out, args.docs / out.name)
+    plotting.publish([out], args.docs)
 
 
 if __name__ == "__main__":

@@ -3,32 +3,19 @@
 usage: plot_penetration.py RESULTS_FOLDER [--docs DOCS_FOLDER]
 Writes RESULTS_FOLDER/penetration.png (and a copy into DOCS_FOLDER when given).
 """
-import argparse
-import csv
-import shutil
 import sys
 from collections import defaultdict
-from pathlib import Path
 
-import matplotlib
+import plotting
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-
-def read_rows(path):
-    with open(path, newline="") as f:
-        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+plt = plotting.pyplot()
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("results", type=Path)
-    parser.add_argument("--docs", type=Path)
-    args = parser.parse_args()
+    args = plotting.parser(__doc__).parse_args()
     try:
-        curves = read_rows(args.results / "force_vs_depth.csv")
-        alphas = read_rows(args.results / "alpha_vs_phi.csv")
+        curves = plotting.read_rows(args.results / "force_vs_depth.csv")
+        alphas = plotting.read_rows(args.results / "alpha_vs_phi.csv")
     except (OSError, ValueError, KeyError) as e:
         sys.exit(f"plot_penetration: error: cannot read the CSV files in {args.results}: {e}")
 
@@ -59,11 +46,8 @@ def main():
 
     out = args.results / "penetration.png"
     fig.tight_layout()
-    fig.savefig(out)
-    print(f"Wrote {out}")
+    plotting.save(fig, out, args.docs)
     if args.docs:
-        args.docs.mkdir(parents=True, exist_ok=True)
-        shutil.copy(out, args.docs / "penetration.png")
         print(f"Copied to {args.docs / 'penetration.png'}")
 
 

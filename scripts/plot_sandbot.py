@@ -6,23 +6,12 @@ Reads speed_vs_omega.csv, speed_trace.csv (optional) and sensitivity.csv (option
 NAME_speed.png and NAME_sensitivity.png (NAME: sandbot) into RESULTS_FOLDER (and copies into
 DOCS_FOLDER).
 """
-import argparse
-import csv
-import shutil
 import sys
 from collections import defaultdict
-from pathlib import Path
 
-import matplotlib
+import plotting
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-
-def read(path, text_columns=()):
-    with open(path, newline="") as f:
-        return [{k: (v if k in text_columns else float(v)) for k, v in r.items()}
-                for r in csv.DictReader(f)]
+plt = plotting.pyplot()
 
 
 def speed_figure(rows, trace, out, title):
@@ -92,18 +81,17 @@ def sensitivity_figure(rows, out):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("results", type=Path)
-    parser.add_argument("--docs", type=Path)
+    parser = plotting.parser(__doc__)
     parser.add_argument("--prefix", default="sandbot")
     parser.add_argument("--title", default="SandBot on poppy seeds, model rft (cf. seed paper Fig. 2B)")
     args = parser.parse_args()
     try:
-        rows = read(args.results / "speed_vs_omega.csv")
+        rows = plotting.read_rows(args.results / "speed_vs_omega.csv")
         trace_path = args.results / "speed_trace.csv"
-        trace = read(trace_path) if trace_path.exists() else []
+        trace = plotting.read_rows(trace_path) if trace_path.exists() else []
         sens_path = args.results / "sensitivity.csv"
-        sens = read(sens_path, ("variant", "description")) if sens_path.exists() else []
+        sens = (plotting.read_rows(sens_path, ("variant", "description"))
+                if sens_path.exists() else [])
     except (OSError, ValueError, KeyError) as e:
         sys.exit(f"plot_sandbot: error: cannot read the CSV files in {args.results}: {e}")
     if not rows:
@@ -113,11 +101,7 @@ def main():
     if sens:
         outs.append(args.results / f"{args.prefix}_sensitivity.png")
         sensitivity_figure(sens, outs[-1])
-    print("Wrote " + " and ".join(str(p) for p in outs))
-    if args.docs:
-        args.docs.mkdir(parents=True, exist_ok=True)
-        for p in outs:
-            shutil.copy(p, args.docs / p.name)
+    plotting.publish(outs, args.docs)
 
 
 if __name__ == "__main__":

@@ -4,35 +4,22 @@ height with wedge heads (Fig. 5B).
 
 usage: plot_swimmer.py RESULTS_FOLDER [--docs DOCS_FOLDER]
 """
-import argparse
-import csv
-import shutil
 import sys
 from collections import defaultdict
-from pathlib import Path
 
-import matplotlib
+import plotting
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-
-def read(path):
-    with open(path, newline="") as f:
-        return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+plt = plotting.pyplot()
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("results", type=Path)
-    parser.add_argument("--docs", type=Path)
-    args = parser.parse_args()
+    args = plotting.parser(__doc__).parse_args()
     r = args.results
     try:
-        traj = read(r / "trajectory.csv")
-        freq = read(r / "speed_vs_frequency.csv")
-        segs = read(r / "eta_vs_segments.csv")
-        heads = read(r / "head_trajectories.csv")
+        traj = plotting.read_rows(r / "trajectory.csv")
+        freq = plotting.read_rows(r / "speed_vs_frequency.csv")
+        segs = plotting.read_rows(r / "eta_vs_segments.csv")
+        heads = plotting.read_rows(r / "head_trajectories.csv")
     except OSError as e:
         sys.exit(f"plot_swimmer: error: {e}")
 
@@ -97,11 +84,7 @@ def main():
     fig.tight_layout()
     out_b = r / "swimmer_heads.png"
     fig.savefig(out_b)
-    print(f"Wrote {out_a} and {out_b}")
-    if args.docs:
-        args.docs.mkdir(parents=True, exist_ok=True)
-        for p in (out_a, out_b):
-            shutil.copy(p, args.docs / p.name)
+    plotting.publish([out_a, out_b], args.docs)
 
 
 if __name__ == "__main__":

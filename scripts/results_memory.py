@@ -3,18 +3,14 @@ Fig. 1D with drag oscillations above the critical packing (results/drag_dilatanc
 terradyn_drag --dilatancy on) and Fig. 2B with medium memory (results/sandbot_memory, from
 terradyn_sandbot --sweep --memory on).
 """
-import csv
 import math
 
-
-def _read(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+import plotting
 
 
 def drag_dilatancy_section(results, width=0.0381, depth=0.0698):
     folder = results / "drag_dilatancy"
-    means = _read(folder / "mean_drag_vs_phi.csv")
+    means = plotting.read_table(folder / "mean_drag_vs_phi.csv")
     lines = [
         "",
         "## Fig. 1D with dilatancy: drag oscillations above the critical packing",
@@ -41,7 +37,7 @@ def drag_dilatancy_section(results, width=0.0381, depth=0.0698):
         trace_path = folder / f"trace_phi_{phi:.3f}.csv"
         spread = "–"
         if trace_path.exists():
-            f = [-float(t["force_x_N"]) for t in _read(trace_path)
+            f = [-float(t["force_x_N"]) for t in plotting.read_table(trace_path)
                  if float(t["displacement_m"]) > 0.01]
             p2p[phi] = (max(f) - min(f)) / mean
             spread = f"{p2p[phi]:.2f}"
@@ -83,14 +79,14 @@ def drag_dilatancy_section(results, width=0.0381, depth=0.0698):
 
 def sandbot_memory_section(results):
     folder = results / "sandbot_memory"
-    table = [r for r in _read(folder / "speed_vs_omega.csv") if float(r["finite"])]
+    table = [r for r in plotting.read_table(folder / "speed_vs_omega.csv") if float(r["finite"])]
     v = {(float(r["phi"]), float(r["omega_rad_s"])): float(r["speed_m_s"]) for r in table}
     height = {(float(r["phi"]), float(r["omega_rad_s"])): float(r["height_mean_m"]) for r in table}
     depth = {(float(r["phi"]), float(r["omega_rad_s"])): float(r["leg_depth_max_m"]) for r in table}
     plain, plain_height, plain_depth = {}, {}, {}
     plain_path = results / "sandbot" / "speed_vs_omega.csv"
     if plain_path.exists():
-        for r in _read(plain_path):
+        for r in plotting.read_table(plain_path):
             if float(r["finite"]):
                 key = (float(r["phi"]), float(r["omega_rad_s"]))
                 plain[key] = float(r["speed_m_s"])
@@ -98,9 +94,6 @@ def sandbot_memory_section(results):
                 plain_depth[key] = float(r["leg_depth_max_m"])
     phis = sorted({p for p, _ in v})
     omegas = sorted({w for _, w in v})
-
-    def near(values, x):
-        return min(values, key=lambda a: abs(a - x))
 
     lines = [
         "",
@@ -119,15 +112,11 @@ def sandbot_memory_section(results):
         "",
         "Speed (cm/s), with memory:",
         "",
-        "| φ \\ ω (rad/s) | " + " | ".join(f"{w:g}" for w in omegas) + " |",
-        "|---|" + "---|" * len(omegas),
     ]
-    for phi in phis:
-        cells = [f"{100 * v[(phi, w)]:.1f}" if (phi, w) in v else "–" for w in omegas]
-        lines.append(f"| {phi:.3f} | " + " | ".join(cells) + " |")
+    lines += plotting.speed_table(v, phis, omegas)
 
-    w16 = near(omegas, 16)
-    p600, p633, p580 = near(phis, 0.600), near(phis, 0.633), near(phis, 0.580)
+    w16 = plotting.near(omegas, 16)
+    p600, p633, p580 = (plotting.near(phis, p) for p in (0.600, 0.633, 0.580))
     ratio = v[(p633, w16)] / v[(p600, w16)]
     plain_ratio = (plain[(p633, w16)] / plain[(p600, w16)]
                    if (p633, w16) in plain and (p600, w16) in plain else float("nan"))
@@ -152,10 +141,7 @@ def sandbot_memory_section(results):
         pts = [(math.log(w), math.log(v[(phi, w)])) for w in omegas
                if (phi, w) in v and v[(phi, w)] > 0]
         if len(pts) > 2:
-            mx = sum(x for x, _ in pts) / len(pts)
-            my = sum(y for _, y in pts) / len(pts)
-            exps[phi] = (sum((x - mx) * (y - my) for x, y in pts) /
-                         sum((x - mx) ** 2 for x, _ in pts))
+            exps[phi] = plotting.slope(pts)
     trans_text = ", ".join(f"{p:.3f}: {'≤ ' if w == omegas[0] else ''}{w:g}" if w is not None
                            else f"{p:.3f}: > {omegas[-1]:g}" for p, w in transition.items())
     lines += [
@@ -213,7 +199,7 @@ def sandbot_memory_section(results):
     ]
     sens_path = folder / "sensitivity.csv"
     if sens_path.exists():
-        sens = _read(sens_path)
+        sens = plotting.read_table(sens_path)
         names = list(dict.fromkeys(r["variant"] for r in sens))
         get = {(r["variant"], float(r["phi"])): float(r["speed_m_s"]) for r in sens}
         what = {r["variant"]: r["description"] for r in sens}

@@ -1,23 +1,16 @@
 """docs/results.md sections for the drag rig and the sand-swimming robot (seed paper Figs. 1D, 3,
 5A and 5B), from terradyn_drag's and terradyn_swimmer's CSV files. Called by write_results.py.
 """
-import csv
 from collections import defaultdict
 
+import plotting
 
-def _rows(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
-
-
-def _num(rows):
-    return [{k: (float(v) if k not in ("shape", "model", "medium") else v) for k, v in r.items()}
-            for r in rows]
+TEXT = ("shape", "model", "medium")  # the columns that hold no number
 
 
 def drag_section(results):
     folder = results / "drag"
-    mean = _num(_rows(folder / "mean_drag_vs_phi.csv"))
+    mean = plotting.read_rows(folder / "mean_drag_vs_phi.csv", TEXT)
     m = mean[0]
     lines = [
         "",
@@ -84,7 +77,7 @@ def _interp_zero(pts):
 
 
 def wedge_section(results):
-    rows = _num(_rows(results / "drag" / "wedge_vs_alpha.csv"))
+    rows = plotting.read_rows(results / "drag" / "wedge_vs_alpha.csv", TEXT)
     by_model = defaultdict(dict)
     for r in rows:
         by_model[r["model"]][round(r["alpha_deg"])] = r
@@ -137,9 +130,9 @@ def wedge_section(results):
 
 def swimmer_section(results):
     folder = results / "swimmer"
-    freq = _num(_rows(folder / "speed_vs_frequency.csv"))
-    segs = _num(_rows(folder / "eta_vs_segments.csv"))
-    heads = _num(_rows(folder / "heads.csv"))
+    freq = plotting.read_rows(folder / "speed_vs_frequency.csv", TEXT)
+    segs = plotting.read_rows(folder / "eta_vs_segments.csv", TEXT)
+    heads = plotting.read_rows(folder / "heads.csv", TEXT)
     lines = [
         "",
         "## Figs. 3C–E: the sand-swimming robot",
@@ -206,7 +199,7 @@ def swimmer_section(results):
     for model in ("rft", "yield"):
         path = folder / model / "run.csv"
         if path.exists():
-            others.append((model, _num(_rows(path))[0]))
+            others.append((model, plotting.read_rows(path, TEXT)[0]))
     if others:
         lines += [
             "",

@@ -2,21 +2,16 @@
 
 usage: write_results.py RESULTS_FOLDER OUTPUT_MD
 """
-import csv
 import sys
 from pathlib import Path
 
+import plotting
 import results_memory
 import results_swimmer
 
 
-def rows(path):
-    with open(path, newline="") as f:
-        return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
-
-
 def penetration_section(results):
-    alphas = rows(results / "penetration" / "alpha_vs_phi.csv")
+    alphas = plotting.read_rows(results / "penetration" / "alpha_vs_phi.csv")
     lines = [
         "## Fig. 1C: vertical penetration",
         "",
@@ -62,10 +57,8 @@ def penetration_section(results):
 
 
 def lift_section(results):
-    with open(results / "lift" / "lift.csv", newline="") as f:
-        lift = list(csv.DictReader(f))
-    with open(results / "lift" / "plate_stress.csv", newline="") as f:
-        stress = list(csv.DictReader(f))
+    lift = plotting.read_table(results / "lift" / "lift.csv")
+    stress = plotting.read_table(results / "lift" / "plate_stress.csv")
     get = {(r["shape"], r["model"]): r for r in lift}
     models = list(dict.fromkeys(r["model"] for r in lift))
     lines = [
@@ -129,8 +122,7 @@ def lift_section(results):
 
 
 def convergence_section(results):
-    with open(results / "convergence" / "convergence.csv", newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = plotting.read_table(results / "convergence" / "convergence.csv")
     lines = [
         "",
         "## Element-size convergence",
@@ -161,7 +153,7 @@ def sandbot_section(results):
     """Fig. 2B: SandBot speed vs omega per phi (terradyn_sandbot --sweep, --sensitivity, --demo)."""
     import math
     folder = results / "sandbot"
-    table = [r for r in rows(folder / "speed_vs_omega.csv") if r["finite"]]
+    table = [r for r in plotting.read_rows(folder / "speed_vs_omega.csv") if r["finite"]]
     phis = sorted({r["phi"] for r in table})
     omegas = sorted({r["omega_rad_s"] for r in table})
     v = {(r["phi"], r["omega_rad_s"]): r["speed_m_s"] for r in table}
@@ -180,9 +172,6 @@ def sandbot_section(results):
     halves = max(abs(r["speed_first_half_m_s"] - r["speed_second_half_m_s"]) / r["speed_m_s"]
                  for r in table)
     spread = max(r["speed_std_m_s"] / r["speed_m_s"] for r in table)
-
-    def near(values, x):
-        return min(values, key=lambda a: abs(a - x))
 
     lines = [
         "",
@@ -210,19 +199,15 @@ def sandbot_section(results):
         "",
         "Speed (cm/s):",
         "",
-        "| φ \\ ω (rad/s) | " + " | ".join(f"{w:g}" for w in omegas) + " |",
-        "|---|" + "---|" * len(omegas),
     ]
-    for phi in phis:
-        cells = [f"{100 * v[(phi, w)]:.1f}" if (phi, w) in v else "–" for w in omegas]
-        lines.append(f"| {phi:.3f} | " + " | ".join(cells) + " |")
+    lines += plotting.speed_table(v, phis, omegas)
 
     # The claims of the seed paper's Fig. 2B, each with our number.
     rising = [w for w in omegas
               if all((p, w) in v for p in phis)
               and all(v[(b, w)] > v[(a, w)] for a, b in zip(phis, phis[1:]))]
-    w16 = near(omegas, 16)
-    p600, p633 = near(phis, 0.600), near(phis, 0.633)
+    w16 = plotting.near(omegas, 16)
+    p600, p633 = plotting.near(phis, 0.600), plotting.near(phis, 0.633)
     lo, hi = phis[0], phis[-1]
     ratio = v[(p633, w16)] / v[(p600, w16)]
     exps = {}
@@ -230,10 +215,7 @@ def sandbot_section(results):
         pts = [(math.log(w), math.log(v[(phi, w)])) for w in omegas
                if (phi, w) in v and v[(phi, w)] > 0]
         if len(pts) > 1:
-            mx = sum(x for x, _ in pts) / len(pts)
-            my = sum(y for _, y in pts) / len(pts)
-            exps[phi] = (sum((x - mx) * (y - my) for x, y in pts) /
-                         sum((x - mx) ** 2 for x, _ in pts))
+            exps[phi] = plotting.slope(pts)
     stride = {(phi, w): 2 * math.pi * v[(phi, w)] / w for (phi, w) in v}
     slowest = min(v, key=v.get)
     fastest = max(v, key=v.get)
@@ -271,7 +253,7 @@ def sandbot_section(results):
 
     trace_path = folder / "speed_trace.csv"
     if trace_path.exists():
-        trace = rows(trace_path)
+        trace = plotting.read_rows(trace_path)
         parts = []
         for phi in sorted({r["phi"] for r in trace}):
             s = [100 * r["vx_m_s"] for r in trace if r["phi"] == phi]
@@ -316,8 +298,7 @@ def sandbot_section(results):
 
     sens_path = folder / "sensitivity.csv"
     if sens_path.exists():
-        with open(sens_path, newline="") as f:
-            sens = list(csv.DictReader(f))
+        sens = plotting.read_table(sens_path)
         sp = sorted({float(r["phi"]) for r in sens})
         sw = float(sens[0]["omega_rad_s"])
         get = {(r["variant"], float(r["phi"])): float(r["speed_m_s"]) for r in sens}
@@ -355,7 +336,7 @@ def sandbot_section(results):
 
     demo_path = folder / "demo.csv"
     if demo_path.exists():
-        demo = rows(demo_path)
+        demo = plotting.read_rows(demo_path)
         if len(demo) == 2:
             a, b = demo
             lines += [
