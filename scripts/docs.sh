@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates docs/: runs the experiments, copies the figures that matter into docs/figures/ and
-# rewrites docs/results.md from the results' CSV files.
+# rewrites docs/results.md, docs/accuracy.md and docs/performance.md from the results' CSV files.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$ROOT/scripts/setup.sh"
@@ -17,7 +17,9 @@ ffmpeg -v error -y -i results/render/penetration.png -q:v 3 docs/figures/penetra
 ./build/bin/terradyn_accuracy --out results/accuracy
 ./build/bin/terradyn_accuracy --stable-step yes --out results/accuracy
 .venv/bin/python scripts/plot_accuracy.py results/accuracy --docs docs/figures
+.venv/bin/python scripts/write_accuracy.py results/accuracy docs/accuracy.md
 ./build/bin/terradyn_performance --out results/performance
+.venv/bin/python scripts/write_performance.py results docs/performance.md
 ./build/bin/terradyn_sandbot --sweep --resume no --out results/sandbot
 ./build/bin/terradyn_sandbot --sensitivity --out results/sandbot
 ./build/bin/terradyn_sandbot --demo --out results/sandbot

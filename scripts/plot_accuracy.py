@@ -14,16 +14,6 @@ MARKERS = {"default": "*", "element_size": "o", "timestep": "s", "regularization
 COLOURS = {"Euler": "tab:blue", "implicitfast": "tab:orange", "RK4": "tab:green"}
 
 
-def pareto(points):
-    """Points (cost, error) not beaten in both by another point, by increasing cost."""
-    front, best = [], float("inf")
-    for cost, error in sorted(points):
-        if error < best:
-            front.append((cost, error))
-            best = error
-    return front
-
-
 def main():
     args = plotting.parser(__doc__).parse_args()
     present = [f for f in FAMILIES if (args.results / f"{f}.csv").exists()]
@@ -43,7 +33,7 @@ def main():
             ax.loglog(cost, error, MARKERS[r["knob"]], color=COLOURS.get(r["integrator"], "k"),
                       ms=9 if r["knob"] == "default" else 5, alpha=0.85,
                       mec="k" if r["knob"] == "default" else "none")
-        front = pareto(points)
+        front = plotting.pareto(points)
         ax.loglog(*zip(*front), "k--", lw=0.8)
         ax.set_title(family, fontsize=9)
         ax.set_xlabel("wall s per simulated s")

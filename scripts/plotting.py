@@ -2,7 +2,8 @@
 docs/results.md (write_results.py, results_*.py) share: reading a CSV file, the plot scripts'
 command line, matplotlib set up to write files, saving a figure with its copy into the docs
 folder, and, for the SandBot sections of docs/results.md, the speed table, the nearest grid
-value and the least-squares slope.
+value and the least-squares slope; the Pareto front of (cost, error) points (plot_accuracy.py,
+write_accuracy.py).
 
 matplotlib is imported by pyplot() only, so that the results scripts run without it.
 """
@@ -75,6 +76,16 @@ def speed_table(v, phis, omegas):
         cells = [f"{100 * v[(phi, w)]:.1f}" if (phi, w) in v else "–" for w in omegas]
         lines.append(f"| {phi:.3f} | " + " | ".join(cells) + " |")
     return lines
+
+
+def pareto(points):
+    """Points (cost, error) not beaten in both by another point, by increasing cost."""
+    front, best = [], float("inf")
+    for cost, error in sorted(points):
+        if error < best:
+            front.append((cost, error))
+            best = error
+    return front
 
 
 def slope(points):

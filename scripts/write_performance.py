@@ -1,0 +1,309 @@
+"""Writes docs/performance.md: the section on the plugin in a MuJoCo step from
+terradyn_performance's CSV (results/performance/performance.csv), with the accuracy cost of
+coarser elements from terradyn_accuracy's (results/accuracy/sandbot.csv).
+
+usage: write_performance.py RESULTS_FOLDER OUTPUT_MD
+
+Every number in that section's tables, and the figures its notes derive from them, come from the
+CSVs. Fixed prose, marked FIXED PROSE below, is what no CSV holds: the rendering benchmark
+(terradyn_render_benchmark), the force-law benchmark (force_law_benchmark) and the profile, the
+medium-memory cost table (terradyn_sandbot --cost), the method, the history of the culling
+change, SandBot's element split between chassis and legs, the element's size in bytes and
+MuJoCo's arena; edit them here.
+"""
+import sys
+from pathlib import Path
+
+import plotting
+from write_accuracy import Family, pct, sig, wrap
+
+
+def us(seconds, n=1):
+    return f"{1e6 * seconds:.{n}f}"
+
+
+def thousands(x):
+    return f"{x:,.0f}"
+
+
+def nice(x):
+    """x to one significant digit: 89 -> 90, 1083 -> 1,100 (two digits from 1,000)."""
+    return float(sig(x, 2 if x >= 1000 else 1))
+
+
+def step_section(results):
+    rows = plotting.read_table(results / "performance" / "performance.csv")
+    def f(r, k):
+        return float(r[k]) if r[k] else None
+
+    walk = next(r for r in rows if r["measurement"] == "sandbot")
+    culled = [r for r in rows if r["measurement"] == "culling"]
+    scaling = [r for r in rows if r["measurement"] in ("elements", "submerged")]
+    memory = next((r for r in rows if r["measurement"] == "memory"), None)
+
+    w_with, w_alone, w_off = f(walk, "with_s_per_step"), f(walk, "without_s_per_step"), \
+        f(walk, "extra")
+    ratio_off, ratio_alone = w_with / w_off, w_with / w_alone
+    missed = ratio_off / 2
+    lines = [
+        "",
+        "## The plugin in a MuJoCo step (issue #5)",
+        "",
+        # FIXED PROSE: the method (apps/accuracy/performance.cc).
+        "`build/bin/terradyn_performance` (apps/accuracy/performance.cc; CSV in "
+        "`results/performance/`).",
+        "Each measurement records the states of a run and replays every state through the model "
+        "with the",
+        "plugin and through one without it, each on its own `mjData` set right before its step; "
+        "per state",
+        "the fastest of 7 passes counts (the load of the shared 2-core VM only adds, in spikes), "
+        "so the",
+        "ratios are those of one run. \"Without\" is either the robot alone "
+        "(`models/sandbot.xml`: the same",
+        "joints, no bed plane, floor or plugin) or the same scene with passive forces, and with "
+        "them the",
+        "plugin, disabled (`mjDSBL_SPRING | mjDSBL_DAMPER`). Three runs, when this was "
+        "written, agreed",
+        "to ±2% on every ratio.",
+        "",
+        "| measurement | with the plugin | without | ratio | target |",
+        "|---|---|---|---|---|",
+        f"| SandBot walking (φ 0.6, ω 16 rad/s, defaults: 5 mm elements, 1 ms) | {us(w_with)} µs "
+        f"/ step | {us(w_off)} µs (plugin disabled); {us(w_alone)} µs (robot alone) | "
+        f"**×{ratio_off:.1f}**; ×{ratio_alone:.1f} | ≤ ×2: "
+        + (f"**missed by {missed:.1f}×**" if ratio_off > 2 else "met") + " |",
+    ]
+    labels = {
+        "lifted 1 cm": "SandBot lifted, lowest leg point 1 cm above the surface (its chassis' "
+                       "bounding sphere reaches into the bed), legs turning",
+        "lifted 30 cm": "SandBot lifted 30 cm (every bounding sphere above)"}
+    culled_off = []
+    for i, r in enumerate(culled):
+        off = f(r, "with_s_per_step") / f(r, "extra")
+        alone = f(r, "with_s_per_step") / f(r, "without_s_per_step")
+        culled_off.append(off)
+        if i == 0:
+            cell = f"×{off:.3f} (plugin disabled); ×{alone:.2f} (robot alone)"
+            target = "within 5%: " + ("met" if off <= 1.05 else "missed") + " (of the same scene)"
+        else:
+            cell, target = f"×{off:.3f}; ×{alone:.2f}", ""
+        lines.append(f"| {labels.get(r['case'], r['case'])} | | | {cell} | {target} |"
+                     .replace("|  |", "| |"))
+
+    # The per-active-element cost, from the scaling rows.
+    per_active = [(f(r, "with_s_per_step") - f(r, "without_s_per_step")) / f(r, "extra")
+                  for r in scaling if f(r, "extra") > 0]
+    ns = nice(1e9 * sum(per_active) / len(per_active))
+    added = w_with - w_off
+    active = nice(added / (ns * 1e-9))
+    allow = nice(w_off / (ns * 1e-9))
+    elements = int(float(memory["x"])) if memory else None
+    acc = results / "accuracy" / "sandbot.csv"
+    coarse = ""
+    if acc.exists():
+        sb = Family(acc)
+        d, c1, c2 = sb.default, sb.at(element_size=0.01), sb.at(element_size=0.02)
+        coarse = (" (docs/accuracy.md: 1 cm elements cost "
+                  f"{sig(c1['wall_s_per_sim_s'])} against {sig(d['wall_s_per_sim_s'])} wall s per "
+                  f"simulated s, with {pct(c1['relative_error'])} instead of "
+                  f"{pct(d['relative_error'])} speed error; 2 cm: "
+                  f"{sig(c2['wall_s_per_sim_s'])}, {pct(c2['relative_error'])})")
+    why = (f"- **SandBot, why ×{ratio_off:.0f}:** {thousands(elements)} elements "
+           # FIXED: the split between chassis and legs (the app does not write it).
+           "(chassis 3,680, the 72 leg boxes 2,016); "
+           f"at about {ns:g} ns per active element (the scaling rows below; the rft law with "
+           f"MuJoCo's per-geom velocity), the {us(added, 0)} µs the plugin adds are about "
+           f"{thousands(active)} active elements per step: the legs in the grains and the "
+           "chassis' belly, which rides in them (scenes/sandbot.xml). MuJoCo's own step for this "
+           f"robot is {us(w_off, 0)} µs, so ×2 would allow about {thousands(allow)} active "
+           f"elements. Coarser elements buy it back at an accuracy cost{coarse}; the target "
+           "itself is out of reach at the default resolution by the per-element cost above.")
+    lines += [""] + ["  " + l if i else l for i, l in enumerate(wrap(why, 98))]
+    alone_left = f(culled[0], "with_s_per_step") / f(culled[0], "without_s_per_step") - 1 \
+        if culled else 0
+    cull = ("- **Culling:** the chassis box was already culled at 1 cm: the elements'-box test "
+            "after the bounding sphere (commit 4b627ae) is tight for a box, so lifting by 1 cm "
+            "and by 30 cm cost "
+            + ("the same" if culled and abs(culled_off[0] - culled_off[-1]) < 0.01
+               else "differently") + ". "
+            # FIXED PROSE: the previous library's numbers, measured once.
+            "What was left, 11% (measured with the previous library in the same session, same "
+            "method: ×1.113 and ×1.118 at 1 cm, ×1.103 and ×1.111 at 30 cm), was the per-geom "
+            "work of 73 culled geoms: now a whole tagged body above the surface costs one "
+            "comparison (a sphere about its centre of mass holding its tagged geoms), and a "
+            "culled geom no longer builds its motion or rewrites a zero wrench: "
+            f"×{culled_off[0]:.2f}. Against the robot alone, the remaining "
+            f"{100 * alone_left:.0f}% is the scene's own bed plane and floor (collision broad "
+            "phase) and `mj_passive`, not the plugin.")
+    lines += ["  " + l if i else l for i, l in enumerate(wrap(cull, 98))]
+
+    lines += [
+        "",
+        "Scaling (rft, poppy seeds, imposed motion, 5 mm elements unless stated; plugin time = "
+        "step with",
+        "minus step without):",
+        "",
+        "| case | elements | active | plugin µs / step | ns per active element |",
+        "|---|---|---|---|---|",
+    ]
+    sphere_sizes = {104: "8 mm", 384: "4 mm", 1416: "2 mm", 5400: "1 mm"}  # FIXED: the app's h
+    first_sphere, first_cube = True, True
+    for r in scaling:
+        n, act = int(float(r["x"])) if r["measurement"] == "elements" else None, f(r, "extra")
+        plugin = f(r, "with_s_per_step") - f(r, "without_s_per_step")
+        per = f"{1e9 * plugin / act:.0f}" if act > 0 else ""
+        if r["measurement"] == "elements":
+            h = sphere_sizes.get(n, "")
+            case = (f"2 cm sphere, centre on the surface, moving obliquely; {h} elements"
+                    if first_sphere else f"same, {h}")
+            first_sphere = False
+        else:
+            depth = float(r["x"])
+            # FIXED: the cube's element count (2,400 at 5 mm; the app writes it for spheres only).
+            n = 2400
+            if depth < 0:
+                case = f"10 cm cube, bottom {-100 * depth:g} cm above the surface"
+            elif depth == 0:
+                case = "bottom on the surface"
+            else:
+                case = f"bottom {100 * depth:g} cm deep" if first_cube else f"{100 * depth:g} cm"
+                if abs(depth - 0.1) < 1e-9:
+                    case += " (top on the surface)"
+                elif depth > 0.1:
+                    case += " (buried)"
+                first_cube = False
+            if act == 0 and depth < 0:
+                per = f"(step ×{f(r, 'ratio'):.2f})"
+        lines.append(f"| {case} | {thousands(n)} | {thousands(act)} | {us(plugin)} | {per} |"
+                     .replace("|  |", "| |"))
+    lines += [""] + wrap(
+        # FIXED PROSE, but for the spread of the per-element cost.
+        f"Linear in the active elements ({1e9 * min(per_active):.0f}–{1e9 * max(per_active):.0f} "
+        "ns each), with no jumps; a fixed cost per step of a few µs (geom velocity, `mj_applyFT`) "
+        "shows in the smallest case. Elements that are submerged but trailing cost the depth test "
+        "only (the cube's trailing half).")
+    if memory:
+        per_element, _, rest = memory["extra"].partition(" bytes per element; ")
+        per_data = float(rest.split()[0])
+        lines += [
+            "",
+            f"Memory: {per_element} bytes per element (the element, 168 bytes: centre, normal, two "
+            "half-edges, area, the",
+            "normal's spread; plus 24 bytes of its last force when `draw_forces` is on, the "
+            "default); per",
+            "`mjData` the instance holds its elements, the per-geom records and two 6 × nv "
+            "Jacobian buffers:",
+            f"SandBot's {thousands(elements)} elements make {thousands(per_data / 1024)} kB, "
+            "against MuJoCo's own 19,773 kB arena for that model.",
+            "Plugin state: 0 numbers by default (static support 5 per tagged body; medium memory 6 "
+            "per cell).",
+        ]
+    return lines
+
+
+# FIXED PROSE: the rendering and force-law benchmarks (terradyn_render_benchmark,
+# force_law_benchmark; no CSV), up to the section above.
+FIXED_HEAD = """\
+# Performance
+
+Generated by `scripts/write_performance.py`: the section on the plugin in a MuJoCo step from the
+CSV files of `terradyn_performance` and `terradyn_accuracy`; the other sections are kept in the
+script as written from their benchmarks' output. Do not edit by hand.
+
+## Rendering
+
+Off-screen frames of the penetration scene (`scenes/penetration.xml`: the plate 6 cm deep in the
+cut-open bin of poppy seeds, 100 force arrows and the surface drawn), measured with
+`build/bin/terradyn_render_benchmark` (per frame: `mjv_updateScene` + `mjr_render` +
+`mjr_readPixels`; the fastest of three rounds of 30 frames; two runs ten minutes apart give the
+ranges):
+
+| machine | renderer | size | `--quality full` | `--quality fast` |
+|---|---|---|---|---|
+| this project's VM: 2-core Intel Xeon, no GPU, shared with other jobs (load 2–4) | Mesa llvmpipe (LLVM 15) through the EGL device platform | 640×480 | 163–171 ms (about 6 fps) | 36–45 ms (22–28 fps) |
+| same | same | 1280×720 | 328 ms (3.0 fps) | 68 ms (15 fps) |
+| NVIDIA GPU | NVIDIA driver through the EGL device platform | 640×480, 1280×720 | to be measured when a GPU is lent (none was in this session) | |
+
+- `full` is the scene's own `<visual><quality>`: MuJoCo's defaults here, a 4096² shadow map for
+  the one light that casts shadows and 4× multisampling. `fast` drops both. On llvmpipe each costs
+  about a factor of two (on a GPU both should be cheap; not measured yet).
+- End to end, `terradyn_penetration --phi 0.6 --sweep 0.6 --depth 0.02 --video v.mp4 --size 640x480
+  --window 0:2` (simulation, 60 frames, H.264 through ffmpeg) took 11.7 s with `full` and 2.4 s
+  with `fast` on the same VM. PNG frames (`--frames`, zlib level 1) add about 20 ms each at
+  640×480; `--still` compresses harder (level 9).
+- These numbers move by ±30% with the VM's load; re-run the benchmark on the machine that matters.
+  Without rendering options the apps create no EGL context and draw nothing. With `draw_forces` on
+  (the default), `compute` also writes each element's force to a buffer for the drawing: on the
+  core's sphere case (3,200 elements, `GeomForce`) the change was below the run-to-run noise (±10%).
+
+On a machine with an NVIDIA GPU, check that EGL picks the GPU: the first line of the benchmark
+(and of every rendering app, `render: ...`) names the EGL device and the GL vendor and renderer,
+which must be NVIDIA's. Without the driver's EGL vendor file
+(`/usr/share/glvnd/egl_vendor.d/10_nvidia.json`) EGL silently falls back to Mesa and the line says
+`llvmpipe`.
+
+## Force laws
+
+`build/bin/force_law_benchmark --benchmark_repetitions=3` (Google Benchmark; a 2 cm sphere buried
+10 cm deep, moving obliquely and turning, 2 mm elements, 755 of them active; medians of one run on
+the VM above, so the ratios are the result, not the absolute rates):
+
+| model | active elements per second, one core | cost relative to `yield` |
+|---|---|---|
+| `yield` | 13.4 M | 1 |
+| `rft` | 7.3 M | 1.8 |
+| `rft3d` | 5.4 M | 2.5 |
+
+The hot paths use no trigonometric calls (angles enter through sines and cosines computed from the
+vectors; Treers' weights come from tables). A later run of the same benchmark (issue #5, machine
+loaded by other builds) gave 9.9 M, 7.7–8.0 M and 5.9–6.2 M.
+
+**Target missed:** the issue asks for 20 M `rft` evaluations per second per core; measured 7.3–8.0 M,
+2.5–2.7× short. The profile (`perf record` of the benchmark, rft; and of SandBot's walk, where
+the per-element work is 67% of the whole run) explains it: the element loop in `GeomForce` (depth
+test, rotating centre and normal, element velocity, the leading test) 25–27%, `RftLaw::QuasiStatic`
+20–27% (the element's vertical plane: two square roots and five divisions), the curved patches'
+leading share 20% (the benchmark's sphere; SandBot's flat boxes skip it), `ForceLaw::Traction` 9%
+(the onset's tanh and the direction's norm), Li's Fourier sum 5–6%, Treers' table look-ups 4.5–8%,
+the clipped depth 2%. No single part dominates, so 2.7× needs a different layout (elements of one
+geom in structure-of-arrays form, vectorised over elements) rather than local tuning. Tried and
+dropped: inlining the Fourier sum and table look-ups into `QuasiStatic` (no change within the
+noise, ±5%, interleaved with the unchanged library).""".splitlines()
+
+# FIXED PROSE: the medium-memory cost table (terradyn_sandbot --cost prints it; no CSV).
+FIXED_MEMORY = """\
+
+## Medium memory and dilatancy
+
+`build/bin/terradyn_sandbot --cost` (SandBot at φ 0.633, ω 16 rad/s, 3,142 steps of 1 ms; the four
+variants in one run, one thread, five interleaved rounds, the fastest of each; the VM above):
+
+| variant | step time | ratio to memoryless |
+|---|---|---|
+| memory and dilatancy off | 86 µs | 1 |
+| `memory` (1 cm cells over 3 m × 1 m: 30,000 cells, 180,000 numbers of `plugin_state`) | 176 µs | 2.05 |
+| `dilatancy` | 90 µs | 1.04 |
+| both | 184 µs | 2.14 |
+
+The memory's cost is in `advance`: every tagged geom spreads what it swept over the cells within
+its reach plus one depth (for a 6 cm deep leg box, about a hundred cells), and `compute` reads one
+cell per active element. The relaxation is evaluated lazily (only the cells touched or read), so
+the cost does not grow with the grid's size, only with what the bodies touch; the state's size
+does enter `mj_copyData`. The shear band is one number per tagged body and a few operations per
+step. Off (the default), neither costs anything: `compute` takes the memoryless path. Other load
+on the shared VM moves single runs by ±30%; the ratio within one run is the number to quote
+(three more runs gave 1.85–2.25 for memory and 0.92–1.18 for dilatancy: memory about doubles
+SandBot's step, dilatancy costs nothing measurable).""".splitlines()
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    results, out = Path(sys.argv[1]), Path(sys.argv[2])
+    text = FIXED_HEAD + step_section(results) + FIXED_MEMORY
+    out.write_text("\n".join(text) + "\n")
+    print(f"Wrote {out}")
+
+
+if __name__ == "__main__":
+    main()
