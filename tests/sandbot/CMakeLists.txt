@@ -4,6 +4,11 @@ add_executable(sandbot_test sandbot_clock_test.cc sandbot_memory_test.cc sandbot
 target_link_libraries(sandbot_test PRIVATE terradyn_sandbot_lib GTest::gtest_main)
 gtest_discover_tests(sandbot_test TEST_PREFIX sandbot.)
 
+# Standing still (issue #5): the quasi-static balance from the plugin's force, and the rests.
+add_executable(sandbot_rest_test sandbot_rest_test.cc)
+target_link_libraries(sandbot_rest_test PRIVATE terradyn_sandbot_lib GTest::gtest_main)
+gtest_discover_tests(sandbot_rest_test TEST_PREFIX sandbot.)
+
 # Not linked with libterradyn: mj_loadPluginLibrary($TERRADYN_PLUGIN) + mj_loadXML.
 add_executable(sandbot_load_test sandbot_load_test.cc)
 target_link_libraries(sandbot_load_test PRIVATE terradyn::mujoco GTest::gtest_main)
