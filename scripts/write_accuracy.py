@@ -565,15 +565,23 @@ consequences without static support (tests/stability, which print them):
 
 # FIXED PROSE: SandBot standing, a one-off check (no app writes these numbers); edit it here.
 FIXED_SANDBOT_STANDING = """\
-SandBot standing (scenes/sandbot.xml, hips held at 0 so the legs hang, released with the lowest
-leg point on the surface, 15 s at 1 ms; a one-off check, not a test): without static support the
-chassis centre comes to rest 22.2 mm above the surface and moves by under 0.01 mm/s from 5 to 15 s
-(vertical speed RMS 0.1 µm/s, no sign change); with `static_support="true"` it rests at 31.2 mm,
-also without creep, but its vertical speed flips sign every step (RMS 6.6 µm/s). Both meet the
-issue's creep bound (0.1 mm/s over 10 s). The 9 mm between the two rest heights is not
-explained yet, and whether either is within 5% of the depth where the legs' yield force balances
-the weight was not computed (it needs the c-legs' resisting area against depth): the rest target
-for SandBot is open.""".splitlines()
+SandBot standing (scenes/sandbot.xml, φ 0.60, hips held at 0, 1 ms; `sandbot.SandbotRest.*` in
+tests/sandbot/sandbot_rest_test.cc): the level robot moving down slowly (1 cm/s, ten times the
+regularization speed) feels a net granular force equal to its weight (22.56 N) when its lowest
+leg point is 22.1 mm deep, chassis centre 49.7 mm above the surface (7.1, 19.5, 34.7, 51.7 N at
+10, 20, 30, 40 mm). Released at rest with the lowest leg point on the surface, with
+`static_support="true"`, it stops where the work of its weight equals the work against the
+resistance (41.5 mm from that force curve; measured 41.8 mm, chassis centre 30.0 mm: 1.9 times the
+balance depth, the plastic-drop result the plate tests also show) and stays there (creep 4e-6
+mm/s, joint speeds under 3e-3). Lowered at 1 cm/s to the balance depth and then released, it
+settles 24.8 mm deep (+12%; lowest point 26.4 mm, +20%), pitched 1.3° nose-down: at the balance
+depth the rearward-bulging c-legs also give a 2.2 N forward force and a 0.08 N m nose-down
+moment. **No setting comes within the issue's 5% of the balance depth** (the level robot at that
+depth is not in equilibrium). Without static support (the default) it does not come to rest:
+from 0.2 s it chatters in roll (±0.37 rad/s, the sign flipping every step) and at the hips, the
+damping bound at rest (dt < 2 m v_reg / F_y) broken about a hundredfold for buried legs on their
+hinges; it sinks on to 53 mm (chassis centre 22.2 mm) and slides forward at 4.2 mm/s. Its
+vertical speed stays smooth, which is why an earlier check of vertical creep alone passed.""".splitlines()
 
 # FIXED PROSE: the stability tests (tests/stability/) and the dynamic-term note.
 FIXED_STABILITY_TESTS = """\
