@@ -82,7 +82,7 @@ bool LeadingShare(const SurfaceElement& e, const Eigen::Matrix3d& rotation,
 }
 
 Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& motion,
-                 double surface_height, const ForceLaw& law, const Eigen::Vector3d& strain_velocity,
+                 double surface_height, const ForceLaw& law, const Twist& strain,
                  double regularization_speed, Eigen::Vector3d* element_forces,
                  const MemoryView* memory) {
   const double v_reg = regularization_speed > 0 ? regularization_speed : law.regularization_speed();
@@ -91,6 +91,7 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
   const Eigen::Vector3d up = R.row(2).transpose();  // world z in the geom frame
   const double surface_depth = surface_height - motion.position.z();
   const bool dynamic = law.dynamic().lambda > 0;
+  const bool strained = !strain.linear.isZero(0) || !strain.angular.isZero(0);
   for (size_t i = 0; i < elements.size(); ++i) {
     const SurfaceElement& e = elements[i];
     if (element_forces) element_forces[i].setZero();
@@ -116,7 +117,9 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
     const Eigen::Vector3d r = R * e.center;
     Eigen::Vector3d n = R * e.normal;
     const Eigen::Vector3d v = motion.linear_velocity + motion.angular_velocity.cross(r);
-    const Eigen::Vector3d m = v + strain_velocity;  // direction of motion against the grains
+    // Direction of motion against the grains (no strain unless static support is on).
+    const Eigen::Vector3d m =
+        strained ? Eigen::Vector3d(v + strain.linear + strain.angular.cross(r)) : v;
     double share = 1;
     if (e.normal_spread == 0) {
       // Flat: trailing, still or along the motion (within rounding) carries no stress.

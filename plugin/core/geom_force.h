@@ -22,6 +22,12 @@ struct GeomMotion {
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // rad/s
 };
 
+// A rigid-body velocity field: linear velocity at a reference point and angular velocity.
+struct Twist {
+  Eigen::Vector3d linear = Eigen::Vector3d::Zero();   // m/s
+  Eigen::Vector3d angular = Eigen::Vector3d::Zero();  // rad/s
+};
+
 struct Wrench {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   // N
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // N m, about the geom centre
@@ -76,9 +82,11 @@ struct MemoryView {
 // Net wrench on a geom below a horizontal free surface at height surface_height. Allocates
 // nothing. The caller skips geoms wholly above the surface (bounding radius) before calling.
 //
-// strain_velocity (m/s) is added to every element's velocity for the direction of motion, the
-// leading test and the onset factor (the grains' elastic strain at rest, see the plugin's static
-// support); regularization_speed replaces the law's own when > 0.
+// strain, a velocity field of rigid-body form at the geom centre (linear m/s, angular rad/s), is
+// added to every element's velocity for the direction of motion, the leading test and the onset
+// factor (the grains' elastic strain at rest, see the plugin's static support); an element at r
+// from the centre gets strain.linear + strain.angular x r. regularization_speed replaces the
+// law's own when > 0.
 //
 // element_forces, when not null, holds elements.size() entries and receives each element's force
 // (N, world frame; zero unless the element is submerged and leading), for drawing.
@@ -86,8 +94,7 @@ struct MemoryView {
 // memory, when not null, scales each element's traction by the disturbance it reads there
 // (MediumMemory::Scale at the element's centre); null: the memoryless law, bit for bit.
 Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& motion,
-                 double surface_height, const ForceLaw& law,
-                 const Eigen::Vector3d& strain_velocity = Eigen::Vector3d::Zero(),
+                 double surface_height, const ForceLaw& law, const Twist& strain = Twist(),
                  double regularization_speed = 0, Eigen::Vector3d* element_forces = nullptr,
                  const MemoryView* memory = nullptr);
 

@@ -9,19 +9,23 @@ void StaticSupport::Reset(double* state) const {
   state[0] = state[1] = state[2] = 0;
   state[3] = v_reg_;
   state[4] = s_yield_;
+  state[5] = state[6] = state[7] = 0;
 }
 
-void StaticSupport::Read(const double* state, Eigen::Vector3d* strain_velocity,
-                         double* onset_speed) const {
+void StaticSupport::Read(const double* state, Eigen::Vector3d* strain_velocity, double* onset_speed,
+                         Eigen::Vector3d* strain_angular) const {
   *onset_speed = state[3] > 0 ? state[3] : v_reg_;
   const double s_max = state[4] > 0 ? state[4] : s_yield_;
-  *strain_velocity =
-      Eigen::Vector3d(state[0], state[1], state[2]) * (kFullStrain * *onset_speed / s_max);
+  const double rate = kFullStrain * *onset_speed / s_max;
+  *strain_velocity = Eigen::Vector3d(state[0], state[1], state[2]) * rate;
+  if (strain_angular) *strain_angular = Eigen::Vector3d(state[5], state[6], state[7]) * rate;
 }
 
 void StaticSupport::Advance(double* state, const Eigen::Vector3d& com_velocity, double force,
-                            double mass, double dt, bool submerged) const {
-  if (!submerged || !com_velocity.allFinite() || !std::isfinite(force)) {
+                            double mass, double dt, bool submerged,
+                            const Eigen::Vector3d& angular_velocity, double reach) const {
+  if (!submerged || !com_velocity.allFinite() || !std::isfinite(force) ||
+      !angular_velocity.allFinite() || !std::isfinite(reach)) {
     Reset(state);
     return;
   }
@@ -36,13 +40,22 @@ void StaticSupport::Advance(double* state, const Eigen::Vector3d& com_velocity, 
     v_b = std::max(v_b, force * dt / mass);
     s_max = std::max(s_max, kFullStrain * force * dt * dt / mass);
   }
-  Eigen::Vector3d s(state[0], state[1], state[2]);
+  Eigen::Vector3d s(state[0], state[1], state[2]), q(state[5], state[6], state[7]);
   s += com_velocity * dt;
-  const double norm = s.norm();
-  if (norm > s_max) s *= s_max / norm;  // the grains yield: plastic slip
+  if (reach > 0) q += angular_velocity * dt;
+  // The largest strain over the body (at its reach) is at most s_max: the grains yield beyond it
+  // (plastic slip), both parts scaled back together so that the strain field keeps its shape.
+  const double norm = s.norm() + (reach > 0 ? reach * q.norm() : 0);
+  if (norm > s_max) {
+    s *= s_max / norm;
+    q *= s_max / norm;
+  }
   state[0] = s.x();
   state[1] = s.y();
   state[2] = s.z();
+  state[5] = q.x();
+  state[6] = q.y();
+  state[7] = q.z();
   state[3] = v_b;
   state[4] = s_max;
 }

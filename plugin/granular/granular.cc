@@ -464,12 +464,13 @@ void Granular::Advance(const mjModel* m, mjData* d) {
     const int nv = static_cast<int>(m->nv);
     mj_jacBodyCom(m, d, jacobian_.data(), jacobian_.data() + 3 * nv, body);
     mj_solveM(m, d, solved_.data(), jacobian_.data(), 6);
-    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    Eigen::Vector3d v = Eigen::Vector3d::Zero(), omega = Eigen::Vector3d::Zero();
     double translation = 0, rotation = 0;
     for (int k = 0; k < 3; ++k) {
       double tk = 0, rk = 0;
       for (int j = 0; j < nv; ++j) {
         v[k] += jacobian_[static_cast<size_t>(k * nv + j)] * d->qvel[j];
+        omega[k] += jacobian_[static_cast<size_t>((3 + k) * nv + j)] * d->qvel[j];
         tk += jacobian_[static_cast<size_t>(k * nv + j)] * solved_[static_cast<size_t>(k * nv + j)];
         rk += jacobian_[static_cast<size_t>((3 + k) * nv + j)] *
               solved_[static_cast<size_t>((3 + k) * nv + j)];
@@ -480,7 +481,7 @@ void Granular::Advance(const mjModel* m, mjData* d) {
     const double inverse_mass = translation + reach_[slot] * reach_[slot] * rotation;
     const double mass = inverse_mass > 0 ? 1 / inverse_mass : 0;
     support_->Advance(d->plugin_state + state_adr_ + StaticSupport::kStatePerBody * slot, v, force,
-                      mass, m->opt.timestep, submerged);
+                      mass, m->opt.timestep, submerged, omega, reach_[slot]);
   }
 }
 
@@ -532,17 +533,18 @@ void Granular::Compute(const mjModel* m, mjData* d) {
         for (TaggedGeom& other : geoms_) other.wrench = Wrench();
         return;
       }
-      Eigen::Vector3d strain_velocity = Eigen::Vector3d::Zero();
+      Twist strain;            // at the geom centre
       double onset_speed = 0;  // 0: the law's own
       if (support_) {
         support_->Read(d->plugin_state + state_adr_ + StaticSupport::kStatePerBody * tg.body_slot,
-                       &strain_velocity, &onset_speed);
+                       &strain.linear, &onset_speed, &strain.angular);
+        strain.linear += strain.angular.cross(motion.position - com);
       }
       MemoryView view;
       if (memory_) {
         view = {memory_.get(), d->plugin_state + memory_adr_, d->time, tg.body_slot};
       }
-      tg.wrench = GeomForce(tg.elements, motion, h, *law_, strain_velocity, onset_speed,
+      tg.wrench = GeomForce(tg.elements, motion, h, *law_, strain, onset_speed,
                             tg.element_forces.empty() ? nullptr : tg.element_forces.data(),
                             memory_ ? &view : nullptr);
       if (band_) {

@@ -142,8 +142,7 @@ TEST(MediumMemory, GeomForceOnAFreshBedIsTheMemorylessForceBitForBit) {
   const YieldLaw law({2.5e5, 4e4, 6e4, 0.3}, 1e-3);
   const Wrench plain = GeomForce(elements, motion, 0, law);
   MemoryView view{&mem, s.data(), 0.5, 0};
-  const Wrench fresh =
-      GeomForce(elements, motion, 0, law, Eigen::Vector3d::Zero(), 0, nullptr, &view);
+  const Wrench fresh = GeomForce(elements, motion, 0, law, Twist(), 0, nullptr, &view);
   EXPECT_EQ(plain.force, fresh.force);
   EXPECT_EQ(plain.torque, fresh.torque);
   // Loosened everywhere (another intruder's deposits): every traction scaled by r.
@@ -153,8 +152,7 @@ TEST(MediumMemory, GeomForceOnAFreshBedIsTheMemorylessForceBitForBit) {
     cell[2] = 1;  // z: deeper than the box
     cell[3] = 5;  // someone else
   }
-  const Wrench loose =
-      GeomForce(elements, motion, 0, law, Eigen::Vector3d::Zero(), 0, nullptr, &view);
+  const Wrench loose = GeomForce(elements, motion, 0, law, Twist(), 0, nullptr, &view);
   EXPECT_LT((loose.force - 0.25 * plain.force).norm(), 1e-12 * plain.force.norm());
   // Deposits land only where the geom's leading elements are.
   mem.Reset(s.data());

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 namespace terradyn {
@@ -79,6 +80,33 @@ TEST(StaticSupport, StiffnessAdaptsToTheStepAndHoldsItsPeak) {
   s.Advance(state, Vector3d::Zero(), 1, 1, 1e-5, true);
   EXPECT_EQ(state[3], 1e-3);
   EXPECT_EQ(state[4], 1e-4);
+}
+
+// A body turning steadily about a point off its centre of mass (a leg on its hip): once the
+// strain saturates, every point's strain velocity is parallel to that point's own velocity, so
+// the force laws see each element's true direction of motion.
+TEST(StaticSupport, SaturatedStrainFollowsEveryPointOfATurningBody) {
+  const StaticSupport s(1e-3, 1e-4);
+  double state[StaticSupport::kStatePerBody];
+  s.Reset(state);
+  const Vector3d omega(0, 5, 0);           // rad/s, about y
+  const Vector3d hip_to_com(0, 0, -0.03);  // the centre of mass 3 cm below the hip
+  const Vector3d v_com = omega.cross(hip_to_com);
+  const double reach = 0.05;
+  for (int i = 0; i < 200; ++i) s.Advance(state, v_com, 0, 0, 1e-3, true, omega, reach);
+  Vector3d w, w_angular;
+  double v_b;
+  s.Read(state, &w, &v_b, &w_angular);
+  for (const Vector3d& r : {Vector3d(0, 0, -0.02), Vector3d(0.04, 0, 0.01), Vector3d(0.01, 0, 0.02),
+                            Vector3d(-0.03, 0.01, -0.035)}) {
+    const Vector3d v = v_com + omega.cross(r), strain = w + w_angular.cross(r);
+    EXPECT_LT(v.cross(strain).norm(), 1e-9 * v.norm() * strain.norm()) << r.transpose();
+    EXPECT_GT(v.dot(strain), 0) << r.transpose();
+  }
+  // The strain is capped over the body: |s| + R |q| = s_max.
+  EXPECT_NEAR(Vector3d(state[0], state[1], state[2]).norm() +
+                  reach * Vector3d(state[5], state[6], state[7]).norm(),
+              1e-4, 1e-15);
 }
 
 }  // namespace

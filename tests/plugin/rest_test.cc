@@ -93,12 +93,13 @@ TEST(StaticSupport, StateIsCopiedAndReset) {
   std::string error;
   mjModel* m = LoadXml(PlateScene(1.0, depth), &error);
   ASSERT_NE(m, nullptr) << error;
-  ASSERT_EQ(m->npluginstate, 5) << "one tagged body: strain (3), onset speed, yield strain";
+  ASSERT_EQ(m->npluginstate, 8)
+      << "one tagged body: strain (3), onset speed, yield strain, rotation strain (3)";
   mjData* d = mj_makeData(m);
   for (int i = 0; i < 200; ++i) mj_step(m, d);
   EXPECT_NE(d->plugin_state[2], 0) << "the plate strained the grains";
   mjData* copy = mj_copyData(nullptr, m, d);
-  for (int i = 0; i < 5; ++i) EXPECT_EQ(copy->plugin_state[i], d->plugin_state[i]);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(copy->plugin_state[i], d->plugin_state[i]);
   for (int i = 0; i < 100; ++i) {
     mj_step(m, d);
     mj_step(m, copy);

@@ -135,6 +135,34 @@ TEST(SandbotWalk, ShortWalkIsFiniteForwardAndFasterOnCloselyPackedSeeds) {
   EXPECT_GT(speed[1], 1.05 * speed[0]);
 }
 
+// Static support holds resting bodies; walking legs, which move much faster than its onset speed,
+// must walk as without it. Its strain is a rigid-body field (linear and angular) so that a leg
+// turning on its hip keeps its elements' directions of motion; with a translational strain of the
+// centre of mass alone SandBot walked 25-35% slower (17.6 / 21.9 against 26.5 / 33.0 cm/s).
+TEST(SandbotWalk, StaticSupportDoesNotSlowTheWalk) {
+  WalkSettings s;
+  s.clock.omega = 16;
+  s.startup_periods = 2;
+  s.measure_periods = 2;
+  for (const double phi : {0.58, 0.633}) {
+    double speed[2];
+    for (int k = 0; k < 2; ++k) {
+      std::string error;
+      mjModel* m = CompileScene(
+          DefaultScene(),
+          {{"phi", std::to_string(phi)}, {"static_support", k == 0 ? "false" : "true"}}, &error);
+      ASSERT_NE(m, nullptr) << error;
+      const WalkResult r = Walk(m, s);
+      mj_deleteModel(m);
+      ASSERT_TRUE(r.finite);
+      speed[k] = r.speed;
+    }
+    std::printf("phi %.3f: %.2f cm/s without static support, %.2f with\n", phi, 100 * speed[0],
+                100 * speed[1]);
+    EXPECT_NEAR(speed[1], speed[0], 0.03 * speed[0]) << phi;
+  }
+}
+
 // Every field of two results, bit for bit.
 void ExpectIdentical(const WalkResult& a, const WalkResult& b) {
   const double fa[] = {a.speed,       a.speed_std,  a.speed_first,   a.speed_second,
