@@ -195,7 +195,7 @@ def step_section(results):
             "Jacobian buffers:",
             f"SandBot's {thousands(elements)} elements make {thousands(per_data / 1024)} kB, "
             "against MuJoCo's own 19,773 kB arena for that model.",
-            "Plugin state: 0 numbers by default (static support 5 per tagged body; medium memory 6 "
+            "Plugin state: 0 numbers by default (static support 8 per tagged body; medium memory 6 "
             "per cell).",
         ]
     return lines
