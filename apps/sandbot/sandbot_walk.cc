@@ -28,7 +28,18 @@ bool ReadText(const std::string& path, std::string* out) {
   return true;
 }
 
-// Lowest point of the robot's leg geoms (boxes) above the world origin, from d's kinematics.
+bool StateFinite(const mjModel* m, const mjData* d) {
+  for (int i = 0; i < m->nq; ++i) {
+    if (!std::isfinite(d->qpos[i])) return false;
+  }
+  for (int i = 0; i < m->nv; ++i) {
+    if (!std::isfinite(d->qvel[i])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 double LowestLegPoint(const mjModel* m, const mjData* d, int chassis) {
   double lowest = std::numeric_limits<double>::infinity();
   for (int g = 0; g < m->ngeom; ++g) {
@@ -46,18 +57,6 @@ double LowestLegPoint(const mjModel* m, const mjData* d, int chassis) {
   }
   return lowest;
 }
-
-bool StateFinite(const mjModel* m, const mjData* d) {
-  for (int i = 0; i < m->nq; ++i) {
-    if (!std::isfinite(d->qpos[i])) return false;
-  }
-  for (int i = 0; i < m->nv; ++i) {
-    if (!std::isfinite(d->qvel[i])) return false;
-  }
-  return true;
-}
-
-}  // namespace
 
 SceneSource DefaultScene() {
   return {"the embedded scenes/sandbot.xml", kSandbotScene, {{kModelInclude, kSandbotModel}}};

@@ -55,6 +55,10 @@ struct Robot {
 // False with a message if the model is not a SandBot (missing bodies, joints or servos).
 bool FindRobot(const mjModel* m, Robot* robot, std::string* error);
 
+// Lowest point (world z) of the geoms of the bodies attached to `chassis` (the legs), from d's
+// kinematics: exact for boxes, the bounding sphere for other shapes.
+double LowestLegPoint(const mjModel* m, const mjData* d, int chassis);
+
 struct WalkSettings {
   ClockParams clock;
   int startup_periods = 3;   // clock periods discarded as start-up transient

@@ -40,21 +40,6 @@ constexpr double kCreepLimit = 1e-4;  // m/s: the issue's bound, over the last 1
 // 0.37 rad/s, sign flipping every step.
 constexpr double kJitterLimit = 0.01;
 
-// Lowest point of the leg boxes (world z), from d's kinematics.
-double LowestLegPoint(const mjModel* m, const mjData* d, int chassis) {
-  double lowest = std::numeric_limits<double>::infinity();
-  for (int g = 0; g < m->ngeom; ++g) {
-    const int b = m->geom_bodyid[g];
-    if (b == chassis || m->body_parentid[b] != chassis) continue;
-    const mjtNum* r = d->geom_xmat + 9 * g;
-    const mjtNum* size = m->geom_size + 3 * g;
-    const double reach =
-        std::abs(r[6]) * size[0] + std::abs(r[7]) * size[1] + std::abs(r[8]) * size[2];
-    lowest = std::min(lowest, d->geom_xpos[3 * g + 2] - reach);
-  }
-  return lowest;
-}
-
 // The scene with a mocap body welded to the chassis (off unless `weld`), static support as given.
 mjModel* Compile(bool static_support, bool weld, Robot* robot) {
   SceneSource scene = DefaultScene();
