@@ -553,6 +553,7 @@ void Granular::Compute(const mjModel* m, mjData* d) {
             band_->Factor(d->plugin_state + band_adr_ + ShearBand::kStatePerBody * tg.body_slot);
         tg.wrench.force *= f;
         tg.wrench.torque *= f;
+        for (Eigen::Vector3d& e : tg.element_forces) e *= f;  // drawn as applied
       }
       if (tg.wrench.active_elements == 0) continue;
       any = true;

@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "apps/common/app.h"
 #include "apps/drag/drag_rig.h"
 #include "plugin/core/medium.h"
+#include "plugin/granular/granular.h"
 
 namespace terradyn::drag {
 namespace {
@@ -112,6 +114,46 @@ TEST(DragRig, SmallAngleWedgeLiftsMoreThanTheFlippedOneSinksUnderRft3d) {
   EXPECT_GT(small.mean_lift, 2 * -flipped.mean_lift);
   EXPECT_GT(small.mean_drag, 0);
   EXPECT_GT(flipped.mean_drag, 0);
+}
+
+// With dilatancy (a shear band per body, plugin/core/shear_band.h) the drawn element forces
+// (draw_forces) carry the band's factor: they sum to the force the plugin applies, at every phase
+// of the sawtooth (a plate 5 cm deep dragged at 5 cm/s over 7.5 cm, 1.5 periods).
+TEST(DragRig, DrawnElementForcesSumToTheAppliedForceWithDilatancy) {
+  const std::string xml = R"(<mujoco><option timestep="0.001" gravity="0 0 0"/>
+    <extension><plugin plugin="terradyn.granular"><instance name="bed">
+      <config key="model" value="yield"/><config key="medium" value="poppy_seeds"/>
+      <config key="phi" value="0.62"/><config key="surface" value="bed"/>
+      <config key="dilatancy" value="true"/><config key="critical_phi" value="0.60"/>
+      <config key="draw_forces" value="true"/></instance></plugin></extension>
+    <worldbody><geom name="bed" type="plane" size="1 1 0.01" contype="0" conaffinity="0"/>
+      <body name="plate" pos="0 0 -0.01"><plugin instance="bed"/>
+        <joint name="x" type="slide" axis="1 0 0"/>
+        <geom type="box" size="0.001 0.02 0.04" mass="1000"/></body></worldbody></mujoco>)";
+  mjModel* m = app::LoadModelFromText(xml, "dilatancy drawing scene");
+  mjData* d = mj_makeData(m);
+  const Granular* bed = Granular::FromData(m, d, 0);
+  ASSERT_NE(bed, nullptr);
+  int checked = 0;
+  double smallest = 1e300, largest = 0;
+  for (int k = 0; k < 1500; ++k) {
+    d->qpos[0] = 0.05 * k * 1e-3;
+    d->qvel[0] = 0.05;
+    mj_step(m, d);
+    for (const Granular::TaggedGeom& g : bed->geoms()) {
+      if (g.wrench.active_elements == 0) continue;
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (const Eigen::Vector3d& e : g.element_forces) sum += e;
+      ASSERT_LE((sum - g.wrench.force).norm(), 1e-9 * g.wrench.force.norm()) << k;
+      smallest = std::min(smallest, g.wrench.force.norm());
+      largest = std::max(largest, g.wrench.force.norm());
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_GT(largest, 1.5 * smallest) << "the sawtooth was sampled";
+  mj_deleteData(d);
+  mj_deleteModel(m);
 }
 
 }  // namespace
