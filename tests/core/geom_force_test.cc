@@ -742,28 +742,26 @@ TEST(GeomForce, ElementSizeConvergenceSphere) {
   CheckConvergence(c, true, 0.01);
 }
 
-TEST(GeomForce, ElementSizeConvergenceHorizontalCylinder) {
-  Case c{"horizontal cylinder r 1 cm, l 3 cm, axis 2.5 cm deep, down",
-         Spec(Shape::kCylinder, 0.01, 0.03),
+// A horizontal cylinder of radius r and length l pushed down, its axis `depth` deep.
+void CheckHorizontalCylinderConvergence(double r, double l, double depth) {
+  Case c{"horizontal cylinder r " + std::to_string(r) + ", l " + std::to_string(l) + ", axis " +
+             std::to_string(depth) + " deep, down",
+         Spec(Shape::kCylinder, r, l),
          {},
          0};
   c.motion.rotation = Eigen::AngleAxisd(kPi / 2, Vector3d::UnitX()).matrix();
-  c.motion.position = Vector3d(0, 0, -0.025);
+  c.motion.position = Vector3d(0, 0, -depth);
   c.motion.linear_velocity = Vector3d(0, 0, -0.05);
-  c.exact = CylinderForce(0.01, 0.03, 0.025, kMedium.friction);
+  c.exact = CylinderForce(r, l, depth, kMedium.friction);
   CheckConvergence(c, true, 0.01);
 }
 
+TEST(GeomForce, ElementSizeConvergenceHorizontalCylinder) {
+  CheckHorizontalCylinderConvergence(0.01, 0.03, 0.025);
+}
+
 TEST(GeomForce, ElementSizeConvergenceHorizontalCylinderR2cm) {
-  Case c{"horizontal cylinder r 2 cm, l 3 cm, axis 3 cm deep, down",
-         Spec(Shape::kCylinder, 0.02, 0.03),
-         {},
-         0};
-  c.motion.rotation = Eigen::AngleAxisd(kPi / 2, Vector3d::UnitX()).matrix();
-  c.motion.position = Vector3d(0, 0, -0.03);
-  c.motion.linear_velocity = Vector3d(0, 0, -0.05);
-  c.exact = CylinderForce(0.02, 0.03, 0.03, kMedium.friction);
-  CheckConvergence(c, true, 0.01);
+  CheckHorizontalCylinderConvergence(0.02, 0.03, 0.03);
 }
 
 TEST(GeomForce, ElementSizeConvergenceTiltedCapsule) {

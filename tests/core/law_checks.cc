@@ -1,5 +1,7 @@
 #include "tests/core/law_checks.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 
 namespace terradyn {
@@ -41,6 +43,27 @@ ResistiveReport CheckResistive(const ForceLaw& law, double speed,
     }
   }
   return r;
+}
+
+void CheckDynamicTerm(const ForceLaw& off, const ForceLaw& zero, const ForceLaw& on) {
+  using Eigen::Vector3d;
+  for (const Vector3d& n : GridDirections(6, 12)) {
+    for (const Vector3d& u : GridDirections(6, 12)) {
+      if (!(n.dot(u) > 0)) continue;
+      for (const double speed : {0.1, 1.0, 5.0}) {
+        const Vector3d v = speed * u;
+        const double d = 0.04;
+        EXPECT_EQ(zero.Traction(n, v, d), off.Traction(n, v, d));
+        const double vn = n.dot(v);
+        const Vector3d expected = -n * 1.1 * 638 * vn * vn;
+        const Vector3d extra = on.Traction(n, v, d) - off.Traction(n, v, d);
+        EXPECT_LT((extra - expected).norm(), 1e-9 * (1 + off.Traction(n, v, d).norm()))
+            << "n " << n.transpose() << " v " << v.transpose();
+      }
+    }
+  }
+  // Trailing elements feel no dynamic term either.
+  EXPECT_EQ(on.Traction({0, 0, 1}, {0, 0, -3}, 0.04), Vector3d::Zero());
 }
 
 }  // namespace terradyn

@@ -1,4 +1,5 @@
-// Checks shared by the force-law tests: a grid of unit directions and the resistive check.
+// Checks shared by the force-law tests: a grid of unit directions, the resistive check and the
+// dynamic term's.
 
 #ifndef TERRADYN_TESTS_CORE_LAW_CHECKS_H_
 #define TERRADYN_TESTS_CORE_LAW_CHECKS_H_
@@ -23,6 +24,11 @@ struct ResistiveReport {
 // must be finite and never push along u (t.u <= 1e-12 |t|).
 ResistiveReport CheckResistive(const ForceLaw& law, double speed,
                                const std::vector<Eigen::Vector3d>& directions);
+
+// The dynamic term (Agarwal et al. 2021): over leading pairs of a direction grid at 0.1, 1 and
+// 5 m/s, 4 cm deep, `on` (lambda 1.1, rho 638) adds exactly -n 1.1 638 (n.v)^2 to `off` (no term),
+// `zero` (lambda 0) equals `off`, and a trailing element feels nothing. Fails the calling test.
+void CheckDynamicTerm(const ForceLaw& off, const ForceLaw& zero, const ForceLaw& on);
 
 }  // namespace terradyn
 

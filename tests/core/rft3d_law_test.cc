@@ -209,22 +209,7 @@ TEST(Rft3dLaw, DynamicTermAddsMinusNLambdaRhoVnSquared) {
   const Rft3dLaw off(2.7e5, 0.4, kVReg, {});
   const Rft3dLaw zero(2.7e5, 0.4, kVReg, {0.0, 638});
   const Rft3dLaw on(2.7e5, 0.4, kVReg, {1.1, 638});
-  for (const Vector3d& n : GridDirections(6, 12)) {
-    for (const Vector3d& u : GridDirections(6, 12)) {
-      if (!(n.dot(u) > 0)) continue;
-      for (const double speed : {0.1, 1.0, 5.0}) {
-        const Vector3d v = speed * u;
-        const double d = 0.04;
-        EXPECT_EQ(zero.Traction(n, v, d), off.Traction(n, v, d));
-        const double vn = n.dot(v);
-        const Vector3d expected = -n * 1.1 * 638 * vn * vn;
-        const Vector3d extra = on.Traction(n, v, d) - off.Traction(n, v, d);
-        EXPECT_LT((extra - expected).norm(), 1e-9 * (1 + off.Traction(n, v, d).norm()))
-            << "n " << n.transpose() << " v " << v.transpose();
-      }
-    }
-  }
-  EXPECT_EQ(on.Traction({0, 0, 1}, {0, 0, -3}, 0.04), Vector3d::Zero());
+  CheckDynamicTerm(off, zero, on);
 }
 
 // ------------------------------------------------------------------------------------------------
