@@ -125,16 +125,23 @@ TEST(MediumMemory, DiskConservesTheDisplacedVolume) {
   EXPECT_EQ(mem.Disturbance(s.data(), mem.CellAt(0.035, -0.002), 0), 0);
 }
 
-TEST(MediumMemory, GeomForceOnAFreshBedIsTheMemorylessForceBitForBit) {
-  const MediumMemory mem(Params());
-  std::vector<double> s(static_cast<size_t>(mem.StateSize()));
-  mem.Reset(s.data());
+// The surface elements of a box with these half sizes (empty on failure, with the error printed).
+std::vector<SurfaceElement> BoxElements(const Eigen::Vector3d& half_size, double element_size) {
   std::vector<SurfaceElement> elements;
   std::string error;
   ShapeSpec spec;
   spec.shape = Shape::kBox;
-  spec.size = Eigen::Vector3d(0.02, 0.01, 0.03);
-  ASSERT_TRUE(Discretize(spec, 0.004, &elements, &error)) << error;
+  spec.size = half_size;
+  EXPECT_TRUE(Discretize(spec, element_size, &elements, &error)) << error;
+  return elements;
+}
+
+TEST(MediumMemory, GeomForceOnAFreshBedIsTheMemorylessForceBitForBit) {
+  const MediumMemory mem(Params());
+  std::vector<double> s(static_cast<size_t>(mem.StateSize()));
+  mem.Reset(s.data());
+  const std::vector<SurfaceElement> elements = BoxElements({0.02, 0.01, 0.03}, 0.004);
+  ASSERT_FALSE(elements.empty());
   GeomMotion motion;
   motion.position = Eigen::Vector3d(0.01, 0, -0.01);
   motion.linear_velocity = Eigen::Vector3d(0.1, 0.02, -0.05);
@@ -170,12 +177,8 @@ TEST(MediumMemory, SweptZoneSpreadsAroundWhereTheGeomSwept) {
   std::vector<double> s(static_cast<size_t>(mem.StateSize()));
   mem.Reset(s.data());
   // A 2 cm x 2 cm horizontal plate, its bottom 3 cm deep, pushed down at 0.1 m/s for 1 ms.
-  std::vector<SurfaceElement> elements;
-  std::string error;
-  ShapeSpec spec;
-  spec.shape = Shape::kBox;
-  spec.size = Eigen::Vector3d(0.01, 0.01, 0.001);
-  ASSERT_TRUE(Discretize(spec, 0.005, &elements, &error)) << error;
+  const std::vector<SurfaceElement> elements = BoxElements({0.01, 0.01, 0.001}, 0.005);
+  ASSERT_FALSE(elements.empty());
   GeomMotion motion;
   motion.position = Eigen::Vector3d(0.02, 0.005, -0.029);
   motion.linear_velocity = Eigen::Vector3d(0, 0, -0.1);
