@@ -185,11 +185,18 @@ def sandbot_memory_section(results):
         "grains) were chosen first. memory_loosening (0.06, the width of the natural φ range)",
         "and memory_relax_time (0.2 s) were then picked from scans (0.04–0.06 and 0.1–0.4 s)",
         "on φ = 0.580, 0.600, 0.633 at ω = 8, 16, 24 as the pair closest to the paper's",
-        "Fig. 2B: they are fitted, not measured. With memory only in the cells the legs",
+        "Fig. 2B, and kept when static support became the default: `scripts/scan_memory.sh`",
+        "re-runs that scan (0.04–0.06 × 0.1–0.3 s); with static support the other pairs keep",
+        "φ = 0.600 walking at 13–35 cm/s at ω 16–24 (loosening 0.04, or relaxation 0.1 s),",
+        "half-collapse it (0.05 with 0.2–0.3 s: 5–13 cm/s, ratio ×2–6 at ω 16) or collapse it",
+        "already at ω 8 (0.06, 0.3 s). They are fitted, not measured.",
+        "With memory only in the cells the legs",
         "sweep (memory_spread 0) the speeds stay within 1.2% of plain rft (checked at φ = 0.580,",
         "0.600, 0.633 and ω = 8, 16, 24): a leg's footprints do not overlap from one step to the",
         "next, so the zone around them is what matters.",
-        "Known misses: the paper's ratio is about 10×, ours ×" + f"{ratio:.1f}" + "; speeds after",
+        ("Known misses: the paper's ratio is about 10×, ours ×" + f"{ratio:.1f}" + "; speeds after"
+         if not 8 <= ratio <= 12 else
+         f"The ratio (×{ratio:.1f}) is the paper's to 20%. Known misses: speeds after"),
         "the collapse are not monotonic in ω (collapsed beds recover a few cm/s at some higher",
         "ω, and φ = 0.611–0.616 dip and recover), the collapsed robot can drift backwards (down",
         f"to {100 * min(v.values()):.1f} cm/s, φ = {min(v, key=v.get)[0]:.3f}, ω = "

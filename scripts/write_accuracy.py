@@ -550,18 +550,23 @@ def stable_step_section(results):
 
 # FIXED PROSE: the consequences printed by tests/stability (no CSV has them).
 FIXED_STABILITY_CONSEQUENCES = """\
-consequences without static support (tests/stability, which print them):
+consequences (tests/stability, which print them), with static support, the default, and without
+it (`static_support="false"`; those numbers from the runs before it became the default):
 - A plate dropped into sand stops at the energy-balance depth (within 0.05% in every model and
-  integrator) and then climbs back part of the way, chattering at the step's velocity change:
-  10 g plate at 0.1 ms, deepest 2.92 mm, after 0.4 s 1.26 mm (Euler, implicitfast) or 2.20 mm
-  (RK4); 50 kg plate at 1 ms, 24.5 mm then 21.0 mm (RK4: 22.7 mm). Its energy stays below the
-  start. This is a known failure of the default settings.
-- A 50 g sphere released 20 cm deep in poppy seeds (at 0.2 ms) rises by 0.5–1.5 cm over 0.5 s and
-  gains energy above its start: the yield force there (about 60 W) kicks it by F dt / m each step
-  and the plastic laws resist the way up less than the way down. With `static_support="true"` it
-  stays within 0.2 mm of where it stopped and never gains energy (the stability test runs it so).
-- A stopped blade (5 m/s drag test) chatters at up to F dt / m about zero speed (3.3 mm/s at
-  0.1 ms), as derived.""".splitlines()
+  integrator). With static support the grains' elastic strain then unloads and the plate springs
+  back a little, by about F_stop / W times a fraction of the yield displacement (0.1 mm): 10 g
+  plate at 0.1 ms (F_stop = 36 W), deepest 2.92 mm, after 0.4 s 2.51–2.72 mm (7–14%); 50 kg plate
+  at 1 ms, 24.5 mm then 23.95–24.14 mm (1–2%); the test bounds it at 20%. Without static support
+  the plate climbed back much further, chattering at the step's velocity change: 10 g, 1.26 mm
+  after 0.4 s (Euler, implicitfast) or 2.20 mm (RK4); 50 kg, 21.0 mm (RK4: 22.7 mm). The energy
+  stays below the start either way.
+- A 50 g sphere released 20 cm deep in poppy seeds (at 0.2 ms) stays within 0.2 mm of where it
+  stopped and never gains energy with static support (the stability test runs it so). Without it
+  the sphere rises by 0.5–1.5 cm over 0.5 s and gains energy above its start: the yield force there
+  (about 60 W) kicks it by F dt / m each step and the plastic laws resist the way up less than the
+  way down.
+- Without static support a stopped blade (5 m/s drag test) chatters at up to F dt / m about zero
+  speed (3.3 mm/s at 0.1 ms), as derived.""".splitlines()
 
 # FIXED PROSE: SandBot standing, a one-off check (no app writes these numbers); edit it here.
 FIXED_SANDBOT_STANDING = """\

@@ -174,8 +174,9 @@ bool ReadTags(const mjModel* m, int instance, ConfigReader* r, std::set<int>* ge
   return true;
 }
 
-// Whether static support is on: only when the key says "true" (Create validates the value).
-bool StaticSupportOn(const ConfigReader& r) { return r.Text("static_support") == "true"; }
+// Whether static support is on: unless the key says "false" (the default is on; Create validates
+// the value).
+bool StaticSupportOn(const ConfigReader& r) { return r.Text("static_support") != "false"; }
 
 // Number of distinct bodies among the tagged geoms.
 int CountTaggedBodies(const mjModel* m, int instance) {

@@ -35,6 +35,10 @@ mjModel* Load(const std::string& config, const std::string& bodies = kPlate) {
   return m;
 }
 
+// Static support (on by default) keeps 8 numbers for the one tagged body ahead of the memory's
+// cells in plugin_state (plugin/granular/README.md, "What it does").
+constexpr int kSupportState = 8;
+
 const std::string kMemory = Key("memory", "true") + Key("memory_extent", "-0.1 0.1 -0.1 0.1") +
                             Key("memory_spread", "0") + Key("memory_relax_time", "1e6");
 
@@ -69,8 +73,8 @@ TEST(Memory, OffIsPlainRftBitForBit) {
   mjModel* off = Load(Key("memory", "false") + Key("dilatancy", "false"));
   mjModel* on = Load(kMemory);
   ASSERT_TRUE(plain && off && on);
-  EXPECT_EQ(plain->nplugin > 0 ? plain->plugin_statenum[0] : -1, 0);
-  EXPECT_EQ(off->plugin_statenum[0], 0);
+  EXPECT_EQ(plain->nplugin > 0 ? plain->plugin_statenum[0] : -1, kSupportState);
+  EXPECT_EQ(off->plugin_statenum[0], kSupportState);
   mjData* a = mj_makeData(plain);
   mjData* b = mj_makeData(off);
   mjData* c = mj_makeData(on);
@@ -131,18 +135,21 @@ TEST(Memory, PlateReenteringItsPatchFeelsTheLoosenedStress) {
 TEST(Memory, StateIsCopiedWithTheDataAndReset) {
   mjModel* m = Load(kMemory);
   ASSERT_TRUE(m);
-  ASSERT_EQ(m->plugin_statenum[0], 6 * 20 * 20);  // 20 x 20 cells of 1 cm, 6 numbers each
+  // 20 x 20 cells of 1 cm, 6 numbers each, after static support's.
+  ASSERT_EQ(m->plugin_statenum[0], kSupportState + 6 * 20 * 20);
   mjData* d = mj_makeData(m);
   const std::vector<double> first = Disturb(m, d);
   double disturbed = 0;
-  for (int i = 0; i < m->plugin_statenum[0]; i += 6) disturbed += d->plugin_state[i];
+  for (int i = kSupportState; i < m->plugin_statenum[0]; i += 6) disturbed += d->plugin_state[i];
   EXPECT_NEAR(disturbed, 4.0, 1e-12);  // the four cells under the plate, fully loosened
   mjData* copy = mj_copyData(nullptr, m, d);
   const std::vector<double> a = Move(m, d, 0, -kV, 500), b = Move(m, copy, 0, -kV, 500);
   EXPECT_EQ(a, b);
   EXPECT_NEAR(a[400] / first[400], kLooseRatio, kRatioTolerance);
   mj_resetData(m, copy);
-  for (int i = 0; i < m->plugin_statenum[0]; i += 6) ASSERT_EQ(copy->plugin_state[i], 0);
+  for (int i = kSupportState; i < m->plugin_statenum[0]; i += 6) {
+    ASSERT_EQ(copy->plugin_state[i], 0);
+  }
   const std::vector<double> after_reset = Move(m, copy, 0, -kV, kDown);
   EXPECT_EQ(after_reset, first);
   mj_deleteData(copy);

@@ -132,10 +132,12 @@ TEST(Stiff, LightAndHeavyPlatesDroppedIntoSandStopAtTheEnergyBalanceDepth) {
         const double expected = DropDepth(k, weight, height);
         EXPECT_NEAR(-r.min_q, expected, 0.05 * expected) << label;
         EXPECT_LE(r.max_rise, 1e-3 * weight * height) << label << ": energy rose";
-        // Known failure (docs/accuracy.md): after the stop the plate climbs back part of the way
-        // (the onset's damping F / v_reg is integrated explicitly, and the plastic law resists
-        // the way up far less than the way down); it never leaves the grains.
-        EXPECT_LT(r.qpos[0], 0) << label;
+        // After the stop the grains' elastic strain (static support, on by default) unloads: the
+        // plate springs back by about (F_stop / W) times a fraction of the yield displacement,
+        // 14% of its depth for the 10 g plate (F_stop = 36 W), 2% for 50 kg. Without static
+        // support it climbed back 57% (the onset's damping F / v_reg, integrated explicitly,
+        // ratchets it up: docs/accuracy.md), which this bound rejects.
+        EXPECT_GT(-r.qpos[0], 0.8 * expected) << label << ": sprang back";
         std::printf("%-6s %-12s %5g kg: deepest %.4g mm (energy balance %.4g), at 0.4 s %.4g mm\n",
                     model, integrator, c.mass, -1e3 * r.min_q, 1e3 * expected, -1e3 * r.qpos[0]);
       }
