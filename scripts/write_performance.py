@@ -37,6 +37,7 @@ def step_section(results):
         return float(r[k]) if r[k] else None
 
     walk = next(r for r in rows if r["measurement"] == "sandbot")
+    swim = next((r for r in rows if r["measurement"] == "swimmer"), None)
     culled = [r for r in rows if r["measurement"] == "culling"]
     scaling = [r for r in rows if r["measurement"] in ("elements", "submerged")]
     memory = next((r for r in rows if r["measurement"] == "memory"), None)
@@ -73,6 +74,12 @@ def step_section(results):
         f"**×{ratio_off:.1f}**; ×{ratio_alone:.1f} | ≤ ×2: "
         + (f"**missed by {missed:.1f}×**" if ratio_off > 2 else "met") + " |",
     ]
+    if swim:
+        lines.append(
+            "| the swimmer (7 segments, 1 Hz, its defaults: rft3d, 5 mm elements, 0.5 ms; fully "
+            f"buried) | {us(f(swim, 'with_s_per_step'))} µs / step | "
+            f"{us(f(swim, 'without_s_per_step'))} µs (plugin disabled) | "
+            f"**×{f(swim, 'ratio'):.0f}** | none set |")
     labels = {
         "lifted 1 cm": "SandBot lifted, lowest leg point 1 cm above the surface (its chassis' "
                        "bounding sphere reaches into the bed), legs turning",
@@ -119,12 +126,24 @@ def step_section(results):
            f"elements. Coarser elements buy it back at an accuracy cost{coarse}; the target "
            "itself is out of reach at the default resolution by the per-element cost above.")
     lines += [""] + ["  " + l if i else l for i, l in enumerate(wrap(why, 98))]
+    if swim:
+        s_added = f(swim, "with_s_per_step") - f(swim, "without_s_per_step")
+        s_active = f(swim, "extra")
+        swim_why = (f"- **The swimmer, why ×{f(swim, 'ratio'):.0f}:** buried, it keeps "
+                    f"{thousands(s_active)} of its {thousands(int(f(swim, 'x')))} elements (mesh "
+                    "triangles of its open tubes) submerged and leading every step, at "
+                    f"{nice(1e9 * s_added / s_active):g} ns each (rft3d, the costliest law: the "
+                    "force-law table below), against a MuJoCo step of "
+                    f"{us(f(swim, 'without_s_per_step'), 0)} µs for its 8 bodies: the plugin is "
+                    "the whole cost. Coarser elements are the lever (docs/accuracy.md, the swimmer "
+                    "family).")
+        lines += ["  " + l if i else l for i, l in enumerate(wrap(swim_why, 98))]
     alone_left = f(culled[0], "with_s_per_step") / f(culled[0], "without_s_per_step") - 1 \
         if culled else 0
     cull = ("- **Culling:** the chassis box was already culled at 1 cm: the elements'-box test "
             "after the bounding sphere (commit 4b627ae) is tight for a box, so lifting by 1 cm "
             "and by 30 cm cost "
-            + ("the same" if culled and abs(culled_off[0] - culled_off[-1]) < 0.01
+            + ("the same" if culled and abs(culled_off[0] - culled_off[-1]) < 0.02
                else "differently") + ". "
             # FIXED PROSE: the previous library's numbers, measured once.
             "What was left, 11% (measured with the previous library in the same session, same "

@@ -2,6 +2,8 @@
 // Every measurement steps the same states twice, interleaved step by step: with the plugin, and
 // on a shadow mjData whose model has passive forces (the plugin with them) disabled.
 //   sandbot   SandBot walking (phi 0.6, omega 16 rad/s): step time with the plugin / without
+//   swimmer   the sand-swimmer (7 segments, 1 Hz, its defaults): with / the same scene with the
+//             plugin disabled
 //   culling   SandBot lifted so that its lowest leg point is 1 cm above the surface (gravity off,
 //             legs turning): with / without, and with the chassis' bounding sphere reaching the
 //             surface (the case the elements' box test culls)
@@ -21,6 +23,7 @@
 #include "apps/accuracy/cost_meter.h"
 #include "apps/common/app.h"
 #include "apps/sandbot/sandbot_walk.h"
+#include "apps/swimmer/swimmer_model.h"
 #include "plugin/granular/granular.h"
 
 namespace terradyn {
@@ -37,6 +40,8 @@ std::string Num(double x) {
 struct Cost {
   double with = 0, without = 0;  // seconds per step
   double disabled = 0;           // the same scene with passive forces (the plugin) disabled
+  double active = 0;             // mean active elements per step (where measured)
+  long elements = 0;             // the instance's elements (where measured)
   double ratio() const { return with / without; }
 };
 
@@ -71,6 +76,48 @@ Cost SandbotWalk(double gravity, double clearance, double seconds_hint, long* st
   *steps_out = w.steps;
   mj_deleteModel(bare);
   mj_deleteModel(m);
+  return c;
+}
+
+// The swimmer at its defaults (its states recorded over 1 s after 1 s of start-up), replayed with
+// the plugin and with passive forces, and with them the plugin, disabled: the swimmer has no
+// model without the bed (it would fall), and the disabled scene steps the same joints and
+// actuators.
+Cost SwimmerRun(long* steps_out) {
+  swimmer::SwimmerParams p;
+  swimmer::SwimSettings s;
+  s.startup_cycles = 1;
+  s.measure_cycles = 1;
+  s.sample_every = 0;
+  std::vector<mjtNum> states, state;
+  mjModel* copy = nullptr;
+  long steps = 0;
+  double active = 0;
+  long elements = 0;
+  const swimmer::SwimResult r = swimmer::Swim(
+      p, s,
+      [&](const mjModel* m, mjData* d) {
+        if (state.empty()) state.resize(static_cast<size_t>(mj_stateSize(m, mjSTATE_INTEGRATION)));
+        if (d->time <= s.startup_cycles / p.frequency) return;
+        mj_getState(m, d, state.data(), mjSTATE_INTEGRATION);
+        states.insert(states.end(), state.begin(), state.end());
+        ++steps;
+        const Granular* g = Granular::FromData(m, d, 0);
+        for (const Granular::TaggedGeom& tg : g->geoms()) active += tg.wrench.active_elements;
+        elements = g->element_count();
+      },
+      [&](const mjModel* m) { copy = mj_copyModel(nullptr, m); });
+  if (!r.finite || !copy || states.empty()) app::Die("performance: the swimmer's run failed");
+  mjModel* off = mj_copyModel(nullptr, copy);
+  off->opt.disableflags |= mjDSBL_SPRING | mjDSBL_DAMPER;
+  Cost c;
+  Replay(copy, off, states, 7, &c.with, &c.without);
+  c.disabled = c.without;
+  c.active = active / static_cast<double>(steps);
+  c.elements = elements;
+  *steps_out = steps;
+  mj_deleteModel(off);
+  mj_deleteModel(copy);
   return c;
 }
 
@@ -153,6 +200,15 @@ int Main(int argc, char** argv) {
       high.ratio(), high.with / high.disabled);
   std::fprintf(csv, "culling,lifted 30 cm,,%.4g,%.4g,%.4f,%.4g\n", high.with, high.without,
                high.ratio(), high.disabled);
+
+  const Cost swim = SwimmerRun(&steps);
+  std::printf(
+      "swimmer (7 segments, 1 Hz): with %.1f us, plugin disabled %.1f us per step: x%.2f "
+      "(%ld steps; %ld elements, %.0f active)\n",
+      1e6 * swim.with, 1e6 * swim.without, swim.ratio(), steps, swim.elements, swim.active);
+  // swimmer row: x = elements, extra = mean active elements per step.
+  std::fprintf(csv, "swimmer,swimming,%ld,%.4g,%.4g,%.4f,%.1f\n", swim.elements, swim.with,
+               swim.without, swim.ratio(), swim.active);
 
   // Element count: a 2 cm sphere, centre at the surface, moving obliquely.
   const double vel[6] = {0.1, 0.02, -0.05, 0, 0, 0};
