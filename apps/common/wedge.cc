@@ -39,13 +39,8 @@ std::string WedgeMesh(const std::string& name, const Wedge& w) {
   Corners(w, x, z);
   const Eigen::Vector3d c = WedgeCentroid(w);
   std::vector<Eigen::Vector3d> v;
-  // Draft (see the header): the half-width grows towards the front, the lower face rises
-  // towards the back.
   for (double side : {-1.0, 1.0}) {
-    for (int k = 0; k < 3; ++k) {
-      const double y = side * (w.width / 2 + kWedgeDraft * (x[k] - x[1]));
-      v.push_back(Eigen::Vector3d(x[k], y, z[k] - kWedgeDraft * x[k]) - c);
-    }
+    for (int k = 0; k < 3; ++k) v.push_back(Eigen::Vector3d(x[k], side * w.width / 2, z[k]) - c);
   }
   // Two end caps and three rectangles (two triangles each); each wound so that its normal points
   // away from the centroid (the prism is convex).

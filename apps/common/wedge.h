@@ -11,11 +11,10 @@
 // mirrored about the horizontal), up to which of its faces is flat: the "flipped" wedge of the
 // paper. Every wedge has the same frontal area h x width. Extruded along y over `width`.
 //
-// Draft: the faces parallel to the motion (the lower face and the two end caps) are turned by
-// kWedgeDraft (1e-6 rad) so that they face slightly backwards and trail. Without it, MuJoCo's
-// rotation of the mesh into its principal axes leaves their normals at about +-1e-17 to the
-// motion, and the leading-edge rule (n . v > 0) would count them, at random, as leading faces
-// with their full stress (with `rft`, a lift of 0.375 zeta per depth on the lower face).
+// The faces parallel to the motion (the lower face and the two end caps) trail: MuJoCo's rotation
+// of the mesh into its principal axes leaves their normals at about +-1e-17 to the motion, within
+// the plugin's leading tolerance (plugin/core/geom_force.h, kLeadingTolerance: 1e-9 rad), so they
+// never count as leading faces. (An earlier version tilted them by a 1e-6 rad draft instead.)
 
 #ifndef TERRADYN_APPS_COMMON_WEDGE_H_
 #define TERRADYN_APPS_COMMON_WEDGE_H_
@@ -24,8 +23,6 @@
 #include <string>
 
 namespace terradyn::app {
-
-constexpr double kWedgeDraft = 1e-6;  // rad [assumed: far above round-off, far below any effect]
 
 struct Wedge {
   double alpha_deg = 60;  // angle of the upper leading face to the motion, (0, 180)

@@ -11,9 +11,10 @@
 // skin covers the gaps between segments, and a closed box per segment would count N frontal faces.
 // The head segment is closed in front (a box) or carries a wedge. The tail is open (it trails).
 // Mass 0.75 kg [assumed: the body's volume times 1000 kg/m^3], equal per segment. Weight: the
-// grains hold it (gravity is on; no weight is countered): at rest the force laws carry no load, so
-// the robot sinks until its lower faces, moving slightly downwards, carry its weight (physics
-// reference, section 13) — a fraction of a millimetre here.
+// grains hold it (gravity is on; no weight is countered): the plugin's static support (on by
+// default) carries it on the strain of the grains under its lower faces; without it the robot
+// would sink until those faces, moving slightly downwards, carried its weight (physics reference,
+// section 13) — a fraction of a millimetre here either way.
 
 #ifndef TERRADYN_APPS_SWIMMER_SWIMMER_MODEL_H_
 #define TERRADYN_APPS_SWIMMER_SWIMMER_MODEL_H_

@@ -57,10 +57,15 @@ double TriangleEffectiveDepth(double d0, double d1, double d2);
 double ParallelogramSubmergedShare(double center_depth, double span_u, double span_v);
 double TriangleSubmergedShare(double d0, double d1, double d2);
 
-// A flat element leads when n . v > kLeadingTolerance |v|: faces within 1e-9 rad of the motion
-// (meshes that MuJoCo turns into their principal frame leave faces meant to lie along the motion
-// at +-1e-17) trail, instead of switching on and off by rounding with their full stress.
-inline constexpr double kLeadingTolerance = 1e-9;
+// A flat element leads when n . v > kLeadingTolerance |v|: faces within 1e-6 rad of the motion
+// trail, instead of switching on and off by rounding with their full stress (the leading-edge
+// rule is discontinuous at n . v = 0). Rounding reaches far above double precision: MuJoCo keeps
+// mesh vertices in single precision (mesh_vert is float), so a mesh face meant to lie along the
+// motion is tilted by up to a few float epsilons (1.2e-7) times its mesh's extent over its edge
+// (a wedge's lower face: 1.15e-9 rad, which a 1e-9 tolerance let lead, +1.7 N of lift at 60 deg);
+// boxes turned by rounded rotations reach only 1e-17. A face truly tilted by 1e-6 rad is parallel
+// for any purpose here [assumed].
+inline constexpr double kLeadingTolerance = 1e-6;
 
 // Leading-edge rule for one element at world velocity `velocity`: false when it trails. A curved
 // patch that the boundary n . v = 0 crosses leads with the share *share of its area, evaluated at

@@ -65,7 +65,8 @@ Eigen::Vector3d Rft3dGenericAlpha(const Eigen::Vector3d& n, const Eigen::Vector3
   // without trigonometric calls: with a = acos(n_z), cos a = n_z and sin a = |n_h|; beta is -a,
   // pi - a, a or -pi + a by the signs of n.r and n.z; gamma is the angle of u below the horizontal
   // (r is u's horizontal direction, or u is vertical); psi the angle of n_h from r towards theta.
-  const double nr = n.dot(r), nt = n.dot(theta), nz = n.z();
+  const double nr = n.dot(r), nt = n.dot(theta);
+  const double nz = std::abs(n.z()) > kRft3dVerticalTolerance ? n.z() : 0.0;
   const double nh = std::sqrt(n.x() * n.x() + n.y() * n.y());
   double cb, sb;
   if (nr >= 0) {

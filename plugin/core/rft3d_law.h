@@ -28,6 +28,14 @@ double Rft3dScale(double critical_density, double internal_friction);
 // The horizontal plate's penetration resistance per depth is this times xi_n (Agarwal 2023).
 inline constexpr double kRft3dPlateFactor = 0.875;
 
+// The fit's surface angle beta jumps by pi where the normal's vertical component changes sign
+// (-pi/2 on one side of a vertical face, +pi/2 on the other; the stress of a vertical face pushed
+// along its normal jumps by 19%), so a vertical face whose n.z is +-1e-17 by rounding (a box
+// turned by a rounded rotation, a mesh's single-precision vertices) would land on either side at
+// random. Normals within this of the horizontal count as exactly horizontal: n.z = 0, the
+// reference's branch (n.z >= 0) [assumed: the same bound as the leading test's, geom_force.h].
+inline constexpr double kRft3dVerticalTolerance = 1e-6;
+
 // Generic (xi_n = 1, no friction cap) stress per depth in the world frame; exposed for tests.
 Eigen::Vector3d Rft3dGenericAlpha(const Eigen::Vector3d& normal, const Eigen::Vector3d& direction);
 

@@ -241,7 +241,9 @@ TEST(GeomForce, DynamicTermActsOnSubmergedAreaOnly) {
 
 // A box moving along one of its axes under rotations that rounding leaves inexact: the faces along
 // the motion (n . v of order 1e-17 |v|) must trail, leaving the front face's elements alone active
-// (before the tolerance, some side faces led at random with their full stress under rft).
+// (before the tolerance, some side faces led at random with their full stress under rft). The
+// motion is also tilted off the axis by up to 5e-7 rad, the size of the tilt that single-precision
+// mesh vertices (MuJoCo's mesh_vert) leave on faces meant to lie along the motion.
 TEST(GeomForce, FacesAlongTheMotionTrailDespiteRounding) {
   const RftLaw law(GenericRft(0.2e6), kVReg, {});
   const std::vector<SurfaceElement> elements =
@@ -256,7 +258,9 @@ TEST(GeomForce, FacesAlongTheMotionTrailDespiteRounding) {
     GeomMotion motion;
     motion.rotation = Eigen::AngleAxisd(3 * uniform(rng), axis).toRotationMatrix();
     motion.position = Vector3d(0, 0, -0.1);
-    motion.linear_velocity = motion.rotation * Vector3d(0.05, 0, 0);
+    const double tilt = k % 2 ? 5e-7 * uniform(rng) : 0;
+    motion.linear_velocity =
+        motion.rotation * Vector3d(0.05, 0.05 * tilt, 0.05 * tilt * uniform(rng));
     EXPECT_EQ(GeomForce(elements, motion, 0, law).active_elements, front) << k;
   }
 }

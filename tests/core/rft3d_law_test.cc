@@ -107,6 +107,32 @@ TEST(Rft3dGenericAlpha, AccurateForInputsOneUlpFromUnitLength) {
       << "u.r one ulp from 1: " << b_ulp.transpose() << " vs " << b.transpose();
 }
 
+// The fit's surface angle beta jumps by pi where n.z changes sign (-pi/2 just above a vertical
+// face's normal, +pi/2 just below), and the stress with it. A vertical face must not land on
+// either side by rounding: normals within kRft3dVerticalTolerance of the horizontal count as
+// exactly horizontal (n.z >= 0, the reference's branch). Measured here: the one-sided limits of a
+// vertical face pushed along its normal differ by about 20%.
+TEST(Rft3dGenericAlpha, VerticalFaceDoesNotDependOnTheRoundingOfItsNormal) {
+  for (const Vector3d& u : {Vector3d(1, 0, 0), Vector3d(0.866, 0.1, -0.5).normalized(),
+                            Vector3d(0.8, -0.3, 0.52).normalized()}) {
+    const Vector3d exact =
+        ResistivePart(Rft3dGenericAlpha(Vector3d::UnitX(), u), Vector3d::UnitX(), u, 0.4);
+    for (const double nz : {1e-17, -1e-17, 1e-9, -1e-9, -5e-7}) {
+      const Vector3d n = Vector3d(1, 0, nz).normalized();
+      const Vector3d a = ResistivePart(Rft3dGenericAlpha(n, u), n, u, 0.4);
+      EXPECT_LT((a - exact).norm(), 1e-6 * exact.norm())
+          << "n.z " << nz << ", u " << u.transpose() << ": " << a.transpose() << " vs "
+          << exact.transpose();
+    }
+  }
+  const Vector3d u = Vector3d::UnitX(), up = Vector3d(1, 0, 1e-3).normalized(),
+                 down = Vector3d(1, 0, -1e-3).normalized();
+  const double above = ResistivePart(Rft3dGenericAlpha(up, u), up, u, 0.4).norm();
+  const double below = ResistivePart(Rft3dGenericAlpha(down, u), down, u, 0.4).norm();
+  std::printf("vertical face pushed along its normal: |alpha| %.4f tilted up 1e-3, %.4f down\n",
+              above, below);
+}
+
 // F_z = 0.875 xi_n A z for a horizontal plate pushed down, at any yaw.
 TEST(Rft3dLawGeomForce, HorizontalPlatePushedDownFeelsPlateFactorXiAreaDepth) {
   constexpr double kXi = 0.3e6;
