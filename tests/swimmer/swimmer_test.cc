@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -130,6 +132,70 @@ TEST(SwimmerSwim, MovesForwardHeadFirstFasterAtHigherFrequency) {
   EXPECT_LT(std::fabs(b.lateral_speed), 0.2 * b.speed);
   ASSERT_GT(b.trace.size(), 10u);
   EXPECT_GT(b.trace.back().head[0] - b.trace.front().head[0], 0);
+}
+
+// Issue #5, "deep": the swimmer fully buried (its mid-plane 8 cm deep, every segment under the
+// surface), undriven (the servos hold the straight shape) and thrown forward, sideways and down
+// while turning: nothing turns NaN, its mechanical energy never rises above the start (the servos'
+// stored energy is not counted, so the counted energy can only be lower), it stops within a few
+// millimetres and then stays, buried (static support, the default, holds its weight; without it
+// the swimmer climbed 74 mm to the surface in 3 s and gained 0.41 J). With rft it comes to rest
+// exactly. Known limit with rft3d (its default) and yield, bounded here: at rest its velocities
+// jitter step to step (up to about 1 rad/s in roll, the attitude within 2e-5 rad, no drift): its
+// side walls lie along the strain that holds it, and these laws give a grazing face a finite stress
+// that switches with the sign of n.v each step (Li's rft fades it with the velocity's share
+// across the face).
+TEST(SwimmerDeep, ThrownWhileBuriedItLosesEnergyStopsAndStaysBuried) {
+  for (const char* model : {"rft3d", "rft"}) {
+    SwimmerParams p;
+    p.element_size = 0.01;
+    p.model = model;
+    mjModel* m = app::LoadModelFromText(SwimmerScene(p), "swimmer");
+    m->opt.enableflags |= mjENBL_ENERGY;
+    mjData* d = mj_makeData(m);
+    const double vel[6] = {0.3, 0.1, -0.1, 0, 0, 2};
+    for (int i = 0; i < 6; ++i) d->qvel[i] = vel[i];
+    mj_forward(m, d);
+    const double e0 = d->energy[0] + d->energy[1], kinetic0 = d->energy[1], z0 = d->qpos[2];
+    double rise = 0, top = z0, jitter = 0, start[7] = {0};
+    bool finite = true;
+    while (d->time < 3 && finite) {
+      for (int i = 0; i < m->nu; ++i) d->ctrl[i] = 0;
+      mj_step(m, d);
+      mj_forward(m, d);
+      for (int i = 0; i < m->nv; ++i) finite = finite && std::isfinite(d->qvel[i]);
+      for (int i = 0; i < m->nq; ++i) finite = finite && std::isfinite(d->qpos[i]);
+      rise = std::max(rise, d->energy[0] + d->energy[1] - e0);
+      top = std::max(top, d->qpos[2]);
+      if (start[3] == 0 && d->time >= 1) std::copy(d->qpos, d->qpos + 7, start);
+      if (d->time >= 1) {
+        for (int i = 0; i < m->nv; ++i) jitter = std::max(jitter, std::abs(d->qvel[i]));
+      }
+    }
+    const double creep =
+        std::hypot(d->qpos[0] - start[0], d->qpos[1] - start[1], d->qpos[2] - start[2]) / 2;
+    double dot = 0;  // quaternions at 1 s and 3 s: the head's turn in between
+    for (int k = 3; k < 7; ++k) dot += start[k] * d->qpos[k];
+    const double turn = 2 * std::acos(std::min(1.0, std::abs(dot)));
+    std::printf(
+        "buried swimmer, %s: energy rise %.2e J (kinetic at the start %.3f J), highest "
+        "%.2f mm above the start; from 1 to 3 s creep %.2e mm/s, turn %.1e rad, largest "
+        "joint speed %.2e\n",
+        model, rise, kinetic0, 1e3 * (top - z0), 1e3 * creep, turn, jitter);
+    EXPECT_TRUE(finite) << model;
+    EXPECT_LE(rise, 1e-3 * kinetic0) << model << ": energy rose";
+    EXPECT_LT(top - z0, 2e-3) << model << ": it rose";
+    EXPECT_LT(creep, 1e-4) << model << ": creep after stopping (m/s; the issue's bound)";
+    EXPECT_LT(turn, 1e-3) << model << ": turned after stopping";
+    EXPECT_LT(d->qpos[2] + p.height / 2, 0) << model << ": still under the surface";
+    if (std::string(model) == "rft") {
+      EXPECT_LT(jitter, 1e-6) << "rft comes to rest exactly";
+    } else {
+      EXPECT_LT(jitter, 3.0) << model << ": the known jitter at rest, about 1 rad/s";
+    }
+    mj_deleteData(d);
+    mj_deleteModel(m);
+  }
 }
 
 TEST(SwimmerSwim, SerialAndParallelRunsAreBitIdentical) {
