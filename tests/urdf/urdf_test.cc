@@ -329,10 +329,11 @@ TEST(Urdf, LowestGeometryStartsAtHeight) {
 }
 
 TEST(Urdf, BoxDroppedOnTheBedIsHeldByTheGrains) {
-  // Holding a body at rest needs the plugin's static support (without it the box creeps, 0.49 mm
-  // in the 4th second). The stopping depth converges with the time step: with static support at
-  // 1 ms the adapted (soft) strain lets the box rebound and it rests at 2.7 mm, at 0.5 ms at
-  // 6.3 mm; at 0.25 ms it is within 25% of the plastic estimate (plugin README, static support).
+  // Holding a body at rest needs the plugin's static support (on by default, named here so that
+  // the test keeps testing it; without it the box creeps, 0.49 mm in the 4th second). The
+  // stopping depth converges with the time step: with static support at 1 ms the adapted (soft)
+  // strain lets the box rebound and it rests at 2.7 mm, at 0.5 ms at 6.3 mm; at 0.25 ms it is
+  // within 25% of the plastic estimate (plugin README, static support).
   const std::string scene = Convert("drop", "box.urdf",
                                     "--tag box --height 0.02 --medium poppy_seeds --phi 0.6 "
                                     "--timestep 0.00025 --config static_support=true");
