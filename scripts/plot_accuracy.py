@@ -10,7 +10,8 @@ import plotting
 plt = plotting.pyplot()
 
 FAMILIES = ["penetration", "drag", "lift", "sandbot", "swimmer"]
-MARKERS = {"default": "*", "element_size": "o", "timestep": "s", "regularization_speed": "^"}
+MARKERS = {"default": "*", "element_size": "o", "timestep": "s", "regularization_speed": "^",
+           "static_support": "D"}
 COLOURS = {"Euler": "tab:blue", "implicitfast": "tab:orange", "RK4": "tab:green"}
 
 

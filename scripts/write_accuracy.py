@@ -95,11 +95,12 @@ class Family:
 
     def at(self, **settings):
         """The row with these settings, the others at their defaults (None if not run)."""
-        want = {k: self.default[k] for k in
-                ("element_size", "regularization_speed", "timestep", "integrator")}
+        want = {k: self.default.get(k, 1.0) for k in
+                ("element_size", "regularization_speed", "timestep", "integrator",
+                 "static_support")}
         want.update(settings)
         for r in self.rows:
-            if all(r[k] == v if k == "integrator" else abs(r[k] - v) < 1e-12
+            if all(r.get(k, 1.0) == v if k == "integrator" else abs(r.get(k, 1.0) - v) < 1e-12
                    for k, v in want.items()):
                 return r
         return None
@@ -139,6 +140,8 @@ def describe(r):
         return f"{mm(r['element_size'])} mm elements"
     if r["knob"] == "timestep":
         return f"dt {mm(r['timestep'])} ms ({r['integrator']})"
+    if r["knob"] == "static_support":
+        return "static support off"
     return f"v_reg {mm(r['regularization_speed'])} mm/s"
 
 
@@ -412,8 +415,8 @@ def sweeps_section(fams):
         "## The sweeps",
         "",
         # FIXED PROSE: the method.
-        "One knob at a time around the defaults (5 mm, 1 mm/s, 1 ms, implicitfast); the time step "
-        "with each",
+        "One knob at a time around the defaults (5 mm, 1 mm/s, 1 ms, implicitfast, static support "
+        "on); the time step with each",
         "integrator. Cost: wall time per simulated second (the smallest of three repeats for the "
         "cheap",
         "scenes, one for SandBot) and the plugin's share of the step, both measured in the same "
@@ -456,6 +459,9 @@ def sweeps_section(fams):
         vreg = f.knob("regularization_speed")
         if vreg:
             lines.append(sweep_row("v_reg", vreg, "regularization_speed", "mm/s", vreg, False))
+        for r in f.knob("static_support"):
+            lines.append(f"| | static support | off | {err(r['relative_error'])} | "
+                         f"{cost(r['wall_s_per_sim_s'])} | {round(100 * r['plugin_share'])}% |")
     pen = fams.get("penetration")
     below = nice_up(max(r["relative_error"] for r in pen.knob("timestep"))) if pen else 0
     lines += [

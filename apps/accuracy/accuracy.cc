@@ -1,6 +1,7 @@
 // terradyn_accuracy: error against run time (issue #5). For each scene family it sweeps the knobs
-// that trade accuracy for time (element size, time step, integrator, regularization speed), one
-// at a time around the plugin's defaults, and writes per run the error against a reference and
+// that trade accuracy for time (element size, time step, integrator, regularization speed, and
+// static support off), one at a time around the plugin's defaults, and writes per run the error
+// against a reference and
 // the cost: wall time per simulated second, and the plugin's share of the step, measured in the
 // same run by stepping a shadow copy of each state with passive forces (the plugin) disabled.
 //
@@ -55,10 +56,12 @@ struct Knobs {
   double v_reg = 1e-3;
   double timestep = 1e-3;
   std::string integrator = "implicitfast";
+  bool static_support = true;
   std::string Label() const {
     return "h=" + Num(element_size) + " vreg=" + Num(v_reg) + " dt=" + Num(timestep) + " " +
-           integrator;
+           integrator + (static_support ? "" : " no-support");
   }
+  std::string Support() const { return static_support ? "true" : "false"; }
 };
 
 std::string Scene(const Knobs& k, const std::string& config, const std::string& bodies) {
@@ -67,6 +70,7 @@ std::string Scene(const Knobs& k, const std::string& config, const std::string& 
          "<config key=\"surface\" value=\"0\"/><config key=\"draw_forces\" value=\"false\"/>"
          "<config key=\"element_size\" value=\"" +
          Num(k.element_size) + "\"/><config key=\"regularization_speed\" value=\"" + Num(k.v_reg) +
+         "\"/><config key=\"static_support\" value=\"" + k.Support() +
          "\"/></instance></plugin></extension><worldbody>" + bodies + "</worldbody></mujoco>";
 }
 
@@ -188,7 +192,8 @@ Result Sandbot(const Knobs& k) {
   std::string error;
   const app::Config overrides = {{"phi", "0.6"},
                                  {"element_size", Num(k.element_size)},
-                                 {"regularization_speed", Num(k.v_reg)}};
+                                 {"regularization_speed", Num(k.v_reg)},
+                                 {"static_support", k.Support()}};
   mjModel* m = sandbot::CompileScene(sandbot::DefaultScene(), overrides, &error);
   if (!m) app::Die(error);
   m->opt.timestep = k.timestep;
@@ -233,6 +238,7 @@ Result SwimmerEta(const Knobs& k) {
   p.timestep = k.timestep;
   p.element_size = k.element_size;
   p.regularization_speed = k.v_reg;
+  p.extra.emplace_back("static_support", k.Support());
   mjModel* m = app::LoadModelFromText(swimmer::SwimmerScene(p), "swimmer");
   m->opt.integrator = k.integrator == "Euler" ? mjINT_EULER
                       : k.integrator == "RK4" ? mjINT_RK4
@@ -297,6 +303,11 @@ void RunFamily(const Family& f, const std::string& out) {
     k.v_reg = v;
     runs.emplace_back("regularization_speed", k);
   }
+  {
+    Knobs k = base;  // the default's one switch: static support off
+    k.static_support = false;
+    runs.emplace_back("static_support", k);
+  }
   double reference = NAN;
   if (!f.analytic) {
     reference = f.run(f.reference).value;
@@ -308,14 +319,15 @@ void RunFamily(const Family& f, const std::string& out) {
   if (!csv) app::Die("cannot write " + path);
   std::fprintf(csv,
                "family,knob,element_size,regularization_speed,timestep,integrator,value,"
-               "reference,relative_error,wall_s_per_sim_s,plugin_share,finite\n");
+               "reference,relative_error,wall_s_per_sim_s,plugin_share,finite,static_support\n");
   for (const auto& [knob, k] : runs) {
     Result r = f.run(k);
     if (f.analytic) reference = r.reference;
     const double error = std::abs(r.value / reference - 1);
-    std::fprintf(csv, "%s,%s,%g,%g,%g,%s,%.9g,%.9g,%.6g,%.6g,%.4f,%d\n", f.name.c_str(),
+    std::fprintf(csv, "%s,%s,%g,%g,%g,%s,%.9g,%.9g,%.6g,%.6g,%.4f,%d,%d\n", f.name.c_str(),
                  knob.c_str(), k.element_size, k.v_reg, k.timestep, k.integrator.c_str(), r.value,
-                 reference, error, r.wall_per_sim_s, r.plugin_share, r.finite ? 1 : 0);
+                 reference, error, r.wall_per_sim_s, r.plugin_share, r.finite ? 1 : 0,
+                 k.static_support ? 1 : 0);
     std::printf("%-11s %-20s %-44s error %9.3g  %8.3g s/s  plugin %4.0f%%%s\n", f.name.c_str(),
                 knob.c_str(), k.Label().c_str(), error, r.wall_per_sim_s, 100 * r.plugin_share,
                 r.finite ? "" : "  NON-FINITE");
