@@ -1,23 +1,38 @@
 // SandBot standing still (issue #5, "rest"): hips held at 0 so the six c-legs hang, on poppy seeds
-// at phi 0.60 (scenes/sandbot.xml, 1 ms). The quasi-static balance is computed from the plugin's
-// own force: the level robot moving down at 1 cm/s (10 v_reg: the rate-independent law), the net
-// vertical granular force against the depth of its lowest leg point; it equals the weight
-// (2.3 kg g) at 22.1 mm (chassis centre 49.7 mm above the surface). Measured against it:
-//  - released at rest with the lowest leg point on the surface, with static support: the robot
-//    sinks to where the work of gravity equals the work against the resistance (W z = integral of
-//    F dz: 41.5 mm, 1.9 times the balance depth; a plastic medium does not spring back, as for the
-//    plates of tests/plugin/rest_test.cc) and stays there: within 5% of that depth, no creep;
-//  - lowered slowly to the balance depth (a weld to a mocap body), held 0.3 s and released, with
-//    static support: it settles 26.4 mm deep (lowest point; 20% past the balance), because the
-//    level robot at the balance depth is not in equilibrium: the rearward-bulging c-legs feel a
-//    forward force of 2.2 N and a nose-down moment of 0.08 N m (about the chassis centre, gravity
-//    included), which the weld held; released, it pitches nose-down by 1.3 degrees and the front
-//    legs sink. No creep. The test holds the depth between 1 and 1.3 times the balance depth.
-// Without static support the robot does not come to rest: after the drop it keeps sinking to
-// 53 mm while it chatters in roll (0.37 rad/s, sign flipping every step) and at the hips, and
-// every leg, moving at centimetres per second, feels the full yield force; it ends sliding forward
-// at 4.2 mm/s, its vertical creep under 1e-5 mm/s from 5 s on (the chassis centre moves smoothly).
-// The joint-speed check below (kJitterLimit) fails there. The chatter is the damping bound at rest
+// at phi 0.60 (scenes/sandbot.xml, 1 ms), static support set explicitly. Depths are given as the
+// sinkage: how far the chassis centre is below its height when the level robot's lowest leg point
+// touches the surface (the lowest leg point's depth for a level robot; for a pitched one it does
+// not change with the pitch), and as the lowest leg point's depth. Measured:
+//  - Level balance (the robot moving straight down at 1 cm/s, 10 v_reg, neither turning nor
+//    drifting): the net vertical granular force equals the weight (2.3 kg g) at 22.1 mm; the work
+//    of the weight equals the work against that force at 41.5 mm.
+//  - Free balance: the level balance is not the free robot's. Moving straight down, the
+//    rearward-bulging c-legs also push the robot forward (2.4 N at 22 mm, a tenth of its weight)
+//    and nose-down. The balance of the free robot comes from a rig that lowers its centre of mass
+//    at 1 cm/s and leaves it free to drift and to pitch and roll (a `connect` at the centre of mass
+//    to a carrier sliding freely in x and y under a mocap body): the robot drifts forward about
+//    0.3 mm per mm of sinking and pitches nose-down, and along that oblique motion its legs need
+//    more depth: its vertical granular force equals its weight at a sinkage of 23.56 mm (lowest
+//    leg point 25.55 mm), pitched 0.96 degrees, 7.4 mm forward of where it started (the same at
+//    0.5 and 2 cm/s within 0.2%, with the carrier at 0.1 or 0.5 kg, and with static support off).
+//    A heavily damped settle of the free robot (a vertical damper W / (1 cm/s), removed after
+//    15 s) stops at 23.54 mm (lowest point 25.45 mm): the same balance by another route.
+//  - Lowered by that rig to its balance, held 0.3 s and released, with static support: it rests at
+//    a sinkage of 23.67 mm (+0.5%; lowest point 25.69 mm, +0.5%), creep 9e-4 mm/s and drift
+//    6e-4 mm/s over 10 s (the end of its settling: it moves by under 1 um over the next 35 s),
+//    largest joint speed 5e-10. The issue's 5% is asserted.
+//  - Released on the surface, with static support: it sinks to where the work of gravity equals
+//    the work against the resistance (41.9 mm against 41.5 from the level curve; a plastic medium
+//    does not spring back, as for the plates of tests/plugin/rest_test.cc), and stays there.
+//  - Held horizontally while lowered (rotation free), it reaches force = weight at 22.2 mm, but
+//    there the grains push it forward: released, it slides 1.3 mm forward and sinks to 24.4 mm,
+//    the grains yielding under the combined load as along the free robot's oblique descent: 3.6%
+//    past the free balance, 10% past its held one. This was the earlier miss (a weld holding the
+//    level robot at the level balance, released: 20% deeper by the lowest leg point, against the
+//    level balance): that balance was not the free robot's; static support does not slip.
+// Without static support the robot does not come to rest: released from the free balance it sinks
+// on to 49.6 mm (lowest point 53 mm) while it chatters in roll and at the hips (0.37 rad/s, sign
+// flipping every step) and slides forward at 4 mm/s. The chatter is the damping bound at rest
 // (plugin README, "Time step": dt < 2 m v_reg / F_y), far exceeded by a buried leg on its hinge.
 
 #include <gtest/gtest.h>
@@ -28,6 +43,7 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "apps/sandbot/sandbot_walk.h"
 
@@ -39,17 +55,74 @@ constexpr double kCreepLimit = 1e-4;  // m/s: the issue's bound, over the last 1
 // Largest joint speed at rest (m/s or rad/s); without static support the robot chatters in roll at
 // 0.37 rad/s, sign flipping every step.
 constexpr double kJitterLimit = 0.01;
+// Lowering speed: 10 v_reg, where the law is rate-independent (as in the plate tests).
+constexpr double kSpeed = 0.01;
+// The rig's carrier (kg) [assumed: light against the robot's 2.3 kg, heavy enough that MuJoCo's
+// soft connect, whose softness scales with the bodies' inverse masses, is stiff; with 1 g the
+// robot sank through it]. It carries none of the robot's weight; only its inertia is added.
+constexpr double kCarrierMass = 0.1;
+// Damped settle: the damper is removed after this time (s), about 7 of its time constants c / k
+// (c = W / kSpeed, k = dF/dz, about W / 22 mm: 2.2 s) [assumed].
+constexpr double kDampedTime = 15;
 
-// The scene with a mocap body welded to the chassis (off unless `weld`), static support as given.
-mjModel* Compile(bool static_support, bool weld, Robot* robot) {
-  SceneSource scene = DefaultScene();
-  if (weld) {
-    scene.xml.replace(scene.xml.find("</worldbody>"), 12,
-                      "<body name=\"hold\" mocap=\"true\" pos=\"0 0 0.08\"/></worldbody>"
-                      "<equality><weld body1=\"hold\" body2=\"sandbot\"/></equality>");
+// The robot's centre of mass relative to the chassis origin (m, world axes), level, hips at 0.
+void ComOffset(const mjModel* m, const Robot& robot, double offset[3]) {
+  mjData* d = mj_makeData(m);
+  mj_forward(m, d);
+  for (int k = 0; k < 3; ++k) {
+    offset[k] = d->subtree_com[3 * robot.chassis + k] - d->xpos[3 * robot.chassis + k];
   }
+  mj_deleteData(d);
+}
+
+enum class Rig {
+  kNone,
+  // A mocap body at the robot's centre of mass carrying a small body free to slide in x and y,
+  // joined to the robot's centre of mass by a `connect` (equality 0): moving the mocap body down
+  // prescribes the height of the centre of mass only; the robot stays free to drift sideways and
+  // to pitch and roll, so that what holds it up at the balance is the granular force alone.
+  kFree,
+  // The same `connect` to the mocap body itself: the robot may pitch and roll, but is held
+  // horizontally.
+  kHeld,
+};
+
+// The scene with static support as given and the lowering rig.
+mjModel* Compile(bool static_support, Rig rig, Robot* robot) {
+  const app::Config config = {{"static_support", static_support ? "true" : "false"}};
+  SceneSource scene = DefaultScene();
   std::string error;
-  mjModel* m = CompileScene(scene, {{"static_support", static_support ? "true" : "false"}}, &error);
+  if (rig != Rig::kNone) {
+    mjModel* plain = CompileScene(scene, config, &error);
+    EXPECT_NE(plain, nullptr) << error;
+    if (!plain || !FindRobot(plain, robot, &error)) {
+      if (plain) mj_deleteModel(plain);
+      return nullptr;
+    }
+    double c[3];
+    ComOffset(plain, *robot, c);
+    const double z = plain->body_pos[3 * robot->chassis + 2];
+    mj_deleteModel(plain);
+    char xml[1024];
+    if (rig == Rig::kFree) {
+      std::snprintf(xml, sizeof(xml),
+                    "<body name=\"hold\" mocap=\"true\" pos=\"%.9g %.9g %.9g\">"
+                    "<body name=\"carrier\"><joint type=\"slide\" axis=\"1 0 0\"/>"
+                    "<joint type=\"slide\" axis=\"0 1 0\"/><geom type=\"sphere\" "
+                    "size=\"0.005\" mass=\"%g\" contype=\"0\" conaffinity=\"0\"/></body></body>"
+                    "</worldbody><equality><connect body1=\"sandbot\" body2=\"carrier\" "
+                    "anchor=\"%.9g %.9g %.9g\"/></equality>",
+                    c[0], c[1], z + c[2], kCarrierMass, c[0], c[1], c[2]);
+    } else {
+      std::snprintf(xml, sizeof(xml),
+                    "<body name=\"hold\" mocap=\"true\" pos=\"%.9g %.9g %.9g\"/></worldbody>"
+                    "<equality><connect body1=\"sandbot\" body2=\"hold\" "
+                    "anchor=\"%.9g %.9g %.9g\"/></equality>",
+                    c[0], c[1], z + c[2], c[0], c[1], c[2]);
+    }
+    scene.xml.replace(scene.xml.find("</worldbody>"), 12, xml);
+  }
+  mjModel* m = CompileScene(scene, config, &error);
   EXPECT_NE(m, nullptr) << error;
   if (m) {
     EXPECT_TRUE(FindRobot(m, robot, &error)) << error;
@@ -57,19 +130,35 @@ mjModel* Compile(bool static_support, bool weld, Robot* robot) {
   return m;
 }
 
+// Chassis centre height (m) of the level robot (hips at 0) whose lowest leg point is on the
+// surface (z = 0): the reference of the sinkage, so that sinkage equals the lowest leg point's
+// depth for a level robot and does not depend on pitch for a pitched one.
+double TouchDownHeight(const mjModel* m, const Robot& robot) {
+  mjData* d = mj_makeData(m);
+  mj_kinematics(m, d);
+  const double h = d->qpos[robot.root_qpos + 2] - LowestLegPoint(m, d, robot.chassis);
+  mj_deleteData(d);
+  return h;
+}
+
+// Nose-down pitch of the chassis (rad: rotation about +y, which turns +x towards -z).
+double Pitch(const mjData* d, const Robot& robot) {
+  return std::asin(-d->xmat[9 * robot.chassis + 6]);
+}
+
 struct Balance {
   double static_depth = NAN;  // lowest leg point's depth where the force equals the weight
   double drop_depth = NAN;    // where the work of the weight equals the work of the force
 };
 
-// The level robot (hips at 0) moving down at 1 cm/s, its lowest leg point at depths 0..70 mm.
+// The level robot (hips at 0) moving straight down at kSpeed, its lowest leg point at depths
+// 0..70 mm, neither turning nor drifting (held so).
 Balance ComputeBalance() {
   Robot robot;
-  mjModel* m = Compile(false, false, &robot);
+  mjModel* m = Compile(false, Rig::kNone, &robot);
   if (!m) return {};
   mjData* d = mj_makeData(m);
-  mj_kinematics(m, d);
-  const double above_lowest = d->qpos[robot.root_qpos + 2] - LowestLegPoint(m, d, robot.chassis);
+  const double above_lowest = TouchDownHeight(m, robot);
   const double weight = mj_getTotalmass(m) * kGravity, step = 1e-4;
   Balance b;
   double work = 0, previous = 0;
@@ -77,7 +166,7 @@ Balance ComputeBalance() {
     const double depth = i * step;
     mj_resetData(m, d);
     d->qpos[robot.root_qpos + 2] = above_lowest - depth;  // the surface is z = 0
-    d->qvel[robot.root_dof + 2] = -0.01;
+    d->qvel[robot.root_dof + 2] = -kSpeed;
     mj_forward(m, d);
     // A free joint's translational generalised force is the net world force on the robot.
     const double force = d->qfrc_passive[robot.root_dof + 2];
@@ -93,57 +182,119 @@ Balance ComputeBalance() {
   return b;
 }
 
-struct Rest {
-  double depth = NAN;               // lowest leg point below the surface at the end
-  double height = NAN;              // chassis centre above the surface at the end
-  double creep = NAN, drift = NAN;  // m/s: vertical and horizontal, over the last 10 s
-  double jitter = 0;  // largest |qvel| (m/s, rad/s: free joint and hips) over the last second
+// A pose of the robot: chassis centre sinkage (below TouchDownHeight), lowest leg point's depth,
+// nose-down pitch and forward drift from the start.
+struct Pose {
+  double sinkage = NAN, lowest = NAN, pitch = NAN, drift = NAN;
 };
 
-// Hips held at 0; the robot starts with its lowest leg point on the surface. With `lower_to` > 0
-// a weld lowers it at 1 cm/s until its lowest point is that deep, holds it 0.3 s and releases it;
-// otherwise it is released at once. Then 10 s are measured after 1 s of settling.
-Rest Stand(bool static_support, double lower_to) {
+Pose PoseOf(const mjModel* m, const mjData* d, const Robot& robot, double touch_down) {
+  const mjtNum* root = d->qpos + robot.root_qpos;
+  return {touch_down - root[2], -LowestLegPoint(m, d, robot.chassis), Pitch(d, robot), root[0]};
+}
+
+struct Rest {
+  Pose balance;                     // where the lowering rig found force = weight (if lowered)
+  Pose pose;                        // at the end
+  double creep = NAN, drift = NAN;  // m/s: vertical and horizontal, over the last 10 s
+  double jitter = 0;  // largest |qvel| of the robot (m/s, rad/s: free joint and hips), last second
+};
+
+enum class Start {
+  kSurface,  // released at rest with the lowest leg point on the surface
+  kLowered,  // Rig::kFree lowers the centre of mass at kSpeed until the robot's vertical granular
+             // force first equals its weight (the free robot's balance), holds it there 0.3 s
+             // [assumed: several of its settling times] and releases it
+  kLoweredHeld,  // the same with Rig::kHeld (the balance of a robot held horizontally)
+  kDamped,       // released on the surface with a vertical damper on the free joint, W / kSpeed (it
+                 // sinks at kSpeed at first, then ever slower), removed after kDampedTime
+};
+
+// Hips held at 0; the robot starts with its lowest leg point on the surface. After the release,
+// 1 s of settling, then 10 s measured.
+Rest Stand(bool static_support, Start start) {
   Robot robot;
-  const bool weld = lower_to > 0;
-  mjModel* m = Compile(static_support, weld, &robot);
+  const bool rig = start == Start::kLowered || start == Start::kLoweredHeld;
+  mjModel* m = Compile(static_support,
+                       start == Start::kLowered       ? Rig::kFree
+                       : start == Start::kLoweredHeld ? Rig::kHeld
+                                                      : Rig::kNone,
+                       &robot);
   if (!m) return {};
   mjData* d = mj_makeData(m);
+  const double touch_down = TouchDownHeight(m, robot);
   mj_kinematics(m, d);
   const double shift = -LowestLegPoint(m, d, robot.chassis);
   d->qpos[robot.root_qpos + 2] += shift;
-  if (weld) d->mocap_pos[2] += shift;
-  const double z0 = d->qpos[robot.root_qpos + 2], speed = 0.01;
-  const double t_lowered = weld ? lower_to / speed : 0, t_release = weld ? t_lowered + 0.3 : 0;
-  const double t_measure = t_release + 1, t_end = t_measure + 10;
+  if (rig) d->mocap_pos[2] += shift;
+  const double mocap_start = rig ? d->mocap_pos[2] : 0;
+  const double weight = m->body_subtreemass[robot.chassis] * kGravity;
   const mjtNum* root = d->qpos + robot.root_qpos;
-  double z_start = 0, x_start = 0;
-  bool measuring = false;
   Rest r;
-  while (d->time < t_end) {
-    if (weld) {
-      d->mocap_pos[2] = z0 - speed * std::min(d->time, t_lowered);
+  const bool damped = start == Start::kDamped;
+  double t_release = rig ? std::numeric_limits<double>::infinity() : damped ? kDampedTime : 0;
+  double t_stop = t_release;
+  double z_start = 0, x_start = 0, previous_force = 0;
+  Pose previous_pose;
+  bool measuring = false;
+  // The robot's own dofs (the rig's carrier has two more).
+  std::vector<int> dofs;
+  for (int k = 0; k < 6; ++k) dofs.push_back(robot.root_dof + k);
+  for (int i = 0; i < 6; ++i) dofs.push_back(robot.hip_dof[i]);
+  while (d->time < t_release + 11) {
+    if (rig) {
+      if (d->time < t_stop) d->mocap_pos[2] = mocap_start - kSpeed * d->time;
       d->eq_active[0] = d->time < t_release;
     }
+    if (damped) m->dof_damping[robot.root_dof + 2] = d->time < t_release ? weight / kSpeed : 0;
     for (int i = 0; i < 6; ++i) d->ctrl[robot.actuator[i]] = 0;
     mj_step(m, d);
-    if (d->time > t_end - 1) {
-      for (int k = 0; k < m->nv; ++k) r.jitter = std::max(r.jitter, std::abs(d->qvel[k]));
+    if (rig && d->time < t_stop) {
+      const double force = d->qfrc_passive[robot.root_dof + 2];
+      const Pose pose = PoseOf(m, d, robot, touch_down);
+      if (force >= weight && d->time > 0.1) {
+        // Interpolated to force = weight between the last two steps (10 um apart).
+        const double f = (weight - previous_force) / (force - previous_force);
+        r.balance = {previous_pose.sinkage + f * (pose.sinkage - previous_pose.sinkage),
+                     previous_pose.lowest + f * (pose.lowest - previous_pose.lowest),
+                     previous_pose.pitch + f * (pose.pitch - previous_pose.pitch),
+                     previous_pose.drift + f * (pose.drift - previous_pose.drift)};
+        t_stop = d->time;
+        t_release = t_stop + 0.3;
+      }
+      previous_force = force;
+      previous_pose = pose;
     }
-    if (!measuring && d->time >= t_measure) {
+    if (d->time > t_release + 10) {
+      for (int k : dofs) r.jitter = std::max(r.jitter, std::abs(d->qvel[k]));
+    }
+    if (!measuring && d->time >= t_release + 1) {
       measuring = true;
       z_start = root[2], x_start = root[0];
     }
+    if (d->time > 60) break;  // the rig never found the balance
   }
-  r.depth = -LowestLegPoint(m, d, robot.chassis);
-  r.height = root[2];
+  r.pose = PoseOf(m, d, robot, touch_down);
   r.creep = (root[2] - z_start) / 10;
   r.drift = (root[0] - x_start) / 10;
+  if (rig) {
+    std::printf(
+        "%s balance: sinkage %.2f mm, lowest leg point %.2f mm, pitch %.2f deg, "
+        "drift %.2f mm\n",
+        start == Start::kLowered ? "free" : "held", 1e3 * r.balance.sinkage, 1e3 * r.balance.lowest,
+        r.balance.pitch * 180 / M_PI, 1e3 * r.balance.drift);
+  }
   std::printf(
-      "static support %s, %s: chassis centre %.2f mm above the surface, lowest leg point "
-      "%.2f mm deep; creep %.2e mm/s, drift %.2e mm/s, largest joint speed %.2e\n",
-      static_support ? "on" : "off", weld ? "lowered slowly" : "released on the surface",
-      1e3 * r.height, 1e3 * r.depth, 1e3 * r.creep, 1e3 * r.drift, r.jitter);
+      "static support %s, %s: sinkage %.2f mm (chassis centre %.2f mm above the surface), lowest "
+      "leg point %.2f mm, pitch %.2f deg, %.2f mm forward; creep %.2e mm/s, drift %.2e mm/s, "
+      "largest joint speed %.2e\n",
+      static_support ? "on" : "off",
+      start == Start::kLowered       ? "lowered slowly"
+      : start == Start::kLoweredHeld ? "lowered slowly, held horizontally"
+      : damped                       ? "damped settle"
+                                     : "released on the surface",
+      1e3 * r.pose.sinkage, 1e3 * root[2], 1e3 * r.pose.lowest, r.pose.pitch * 180 / M_PI,
+      1e3 * r.pose.drift, 1e3 * r.creep, 1e3 * r.drift, r.jitter);
   mj_deleteData(d);
   mj_deleteModel(m);
   return r;
@@ -151,8 +302,9 @@ Rest Stand(bool static_support, double lower_to) {
 
 TEST(SandbotRest, QuasiStaticBalanceAndDropDepths) {
   const Balance b = ComputeBalance();
-  std::printf("balance: lowest leg point %.2f mm deep (force = weight), drop %.2f mm (work)\n",
-              1e3 * b.static_depth, 1e3 * b.drop_depth);
+  std::printf(
+      "level balance: lowest leg point %.2f mm deep (force = weight), drop %.2f mm (work)\n",
+      1e3 * b.static_depth, 1e3 * b.drop_depth);
   // The curve is monotonic and nearly linear in depth, so the drop goes about twice as deep.
   EXPECT_NEAR(b.static_depth, 0.0221, 0.001);
   EXPECT_NEAR(b.drop_depth, 0.0415, 0.001);
@@ -160,33 +312,66 @@ TEST(SandbotRest, QuasiStaticBalanceAndDropDepths) {
 
 TEST(SandbotRest, ReleasedOnTheSurfaceWithStaticSupportRestsAtTheDropDepth) {
   const Balance b = ComputeBalance();
-  const Rest r = Stand(true, 0);
-  // Level-pose depth of the lowest leg point (the settled robot pitches by about a degree).
-  Robot robot;
-  mjModel* m = Compile(true, false, &robot);
-  ASSERT_NE(m, nullptr);
-  mjData* d = mj_makeData(m);
-  mj_kinematics(m, d);
-  const double above_lowest = d->qpos[robot.root_qpos + 2] - LowestLegPoint(m, d, robot.chassis);
-  mj_deleteData(d);
-  mj_deleteModel(m);
-  const double level_depth = above_lowest - r.height;
-  EXPECT_NEAR(level_depth, b.drop_depth, 0.05 * b.drop_depth);
-  EXPECT_GT(level_depth, 1.5 * b.static_depth) << "a drop does not stop at the static balance";
+  const Rest r = Stand(true, Start::kSurface);
+  // The sinkage is the level-pose depth of the lowest leg point (it settles pitched by a degree).
+  EXPECT_NEAR(r.pose.sinkage, b.drop_depth, 0.05 * b.drop_depth);
+  EXPECT_GT(r.pose.sinkage, 1.5 * b.static_depth) << "a drop does not stop at the static balance";
   EXPECT_LT(std::abs(r.creep), kCreepLimit);
   EXPECT_LT(std::abs(r.drift), kCreepLimit);
   EXPECT_LT(r.jitter, kJitterLimit) << "at rest, not chattering";
 }
 
-TEST(SandbotRest, LoweredSlowlyWithStaticSupportStaysWithoutCreep) {
-  const Balance b = ComputeBalance();
-  const Rest r = Stand(true, b.static_depth);
+TEST(SandbotRest, FreeRobotBalanceIsDeeperThanTheLevelOneAndAgreesWithADampedSettle) {
+  const Balance level = ComputeBalance();
+  const Rest lowered = Stand(true, Start::kLowered);
+  const Pose& free = lowered.balance;
+  // Moving straight down, the rearward-bulging c-legs push the robot forward; free, it drifts
+  // forward as it sinks (about 0.3 mm per mm) and pitches nose-down, and along that oblique
+  // motion the legs need more depth to carry the weight.
+  EXPECT_NEAR(free.sinkage, 0.0236, 0.0005);
+  EXPECT_NEAR(free.lowest, 0.0256, 0.0005);
+  EXPECT_GT(free.sinkage, 1.05 * level.static_depth);
+  EXPECT_GT(free.pitch, 0.5 * M_PI / 180);
+  EXPECT_LT(free.pitch, 1.5 * M_PI / 180);
+  EXPECT_GT(free.drift, 0.005);
+  // The same balance by another quasi-static route, a heavily damped settle of the free robot.
+  const Rest damped = Stand(true, Start::kDamped);
+  EXPECT_NEAR(damped.pose.sinkage, free.sinkage, 0.01 * free.sinkage);
+  EXPECT_NEAR(damped.pose.lowest, free.lowest, 0.01 * free.lowest);
+  EXPECT_LT(std::abs(damped.creep), kCreepLimit);
+  EXPECT_LT(std::abs(damped.drift), kCreepLimit);
+  EXPECT_LT(damped.jitter, kJitterLimit) << "at rest, not chattering";
+}
+
+TEST(SandbotRest, LoweredSlowlyWithStaticSupportRestsAtTheBalanceWithoutCreep) {
+  const Rest r = Stand(true, Start::kLowered);
+  // Issue #5: within 5% of the balance depth, in the same pose measures.
+  EXPECT_NEAR(r.pose.sinkage, r.balance.sinkage, 0.05 * r.balance.sinkage);
+  EXPECT_NEAR(r.pose.lowest, r.balance.lowest, 0.05 * r.balance.lowest);
   EXPECT_LT(std::abs(r.creep), kCreepLimit);
   EXPECT_LT(std::abs(r.drift), kCreepLimit);
   EXPECT_LT(r.jitter, kJitterLimit) << "at rest, not chattering";
-  // Known miss: it settles deeper than the balance (26.4 against 22.1 mm); held here to 30%.
-  EXPECT_GT(r.depth, b.static_depth);
-  EXPECT_LT(r.depth, 1.3 * b.static_depth);
+}
+
+TEST(SandbotRest, ReleasedFromAHeldBalanceItYieldsTowardsTheFreeOne) {
+  // Held horizontally, the robot reaches force = weight at the level balance depth, but the grains
+  // push it forward (about 2.4 N, a tenth of its weight); released, it slides forward (a plastic
+  // slip of millimetres: more than the static strain holds) and sinks past the free balance.
+  const Rest held = Stand(true, Start::kLoweredHeld);
+  const Rest free = Stand(true, Start::kLowered);
+  const Balance level = ComputeBalance();
+  EXPECT_NEAR(held.balance.sinkage, level.static_depth, 0.02 * level.static_depth);
+  EXPECT_GT(held.pose.drift - held.balance.drift, 0.0005);
+  EXPECT_GT(held.pose.sinkage, free.balance.sinkage);
+  EXPECT_LT(held.pose.sinkage, 1.1 * free.balance.sinkage);
+  EXPECT_LT(std::abs(held.creep), kCreepLimit);
+  EXPECT_LT(std::abs(held.drift), kCreepLimit);
+}
+
+TEST(SandbotRest, WithoutStaticSupportTheLoweredRobotDoesNotRest) {
+  const Rest r = Stand(false, Start::kLowered);
+  EXPECT_GT(r.pose.sinkage, 1.5 * r.balance.sinkage) << "expected it to sink on";
+  EXPECT_GT(std::abs(r.drift), kCreepLimit) << "expected it to slide on";
 }
 
 }  // namespace
