@@ -566,22 +566,28 @@ consequences without static support (tests/stability, which print them):
 # FIXED PROSE: SandBot standing, a one-off check (no app writes these numbers); edit it here.
 FIXED_SANDBOT_STANDING = """\
 SandBot standing (scenes/sandbot.xml, φ 0.60, hips held at 0, 1 ms; `sandbot.SandbotRest.*` in
-tests/sandbot/sandbot_rest_test.cc): the level robot moving down slowly (1 cm/s, ten times the
-regularization speed) feels a net granular force equal to its weight (22.56 N) when its lowest
-leg point is 22.1 mm deep, chassis centre 49.7 mm above the surface (7.1, 19.5, 34.7, 51.7 N at
-10, 20, 30, 40 mm). Released at rest with the lowest leg point on the surface, with
-`static_support="true"`, it stops where the work of its weight equals the work against the
-resistance (41.5 mm from that force curve; measured 41.8 mm, chassis centre 30.0 mm: 1.9 times the
-balance depth, the plastic-drop result the plate tests also show) and stays there (creep 4e-6
-mm/s, joint speeds under 3e-3). Lowered at 1 cm/s to the balance depth and then released, it
-settles 24.8 mm deep (+12%; lowest point 26.4 mm, +20%), pitched 1.3° nose-down: at the balance
-depth the rearward-bulging c-legs also give a 2.2 N forward force and a 0.08 N m nose-down
-moment. **No setting comes within the issue's 5% of the balance depth** (the level robot at that
-depth is not in equilibrium). Without static support (the default) it does not come to rest:
-from 0.2 s it chatters in roll (±0.37 rad/s, the sign flipping every step) and at the hips, the
-damping bound at rest (dt < 2 m v_reg / F_y) broken about a hundredfold for buried legs on their
-hinges; it sinks on to 53 mm (chassis centre 22.2 mm) and slides forward at 4.2 mm/s. Its
-vertical speed stays smooth, which is why an earlier check of vertical creep alone passed.""".splitlines()
+tests/sandbot/sandbot_rest_test.cc; depths as the chassis centre's sinkage below its height at
+touch-down, which for a level robot is the lowest leg point's depth). The level robot moving
+straight down at 1 cm/s (ten times the regularization speed), held so, feels a net granular force
+equal to its weight (22.56 N) at 22.1 mm (7.1, 19.5, 34.7, 51.7 N at 10, 20, 30, 40 mm), but also a
+forward force (2.4 N at 22 mm) from its rearward-bulging c-legs. The free robot's balance, found by
+lowering its centre of mass at 1 cm/s while it may drift, pitch and roll (a `connect` to a carrier
+sliding freely in x and y): it drifts forward about 0.3 mm per mm of sinking, pitches 0.96°
+nose-down, and its weight is carried at a sinkage of 23.56 mm (lowest leg point 25.55 mm), the same
+at 0.5 and 2 cm/s (0.2%); a heavily damped settle of the free robot stops at 23.54 mm. Released
+there with `static_support="true"` it rests at 23.67 mm (+0.5%; lowest point 25.69 mm, also +0.5%),
+creep 9e-4 mm/s over 10 s, joint speeds 5e-10: **within the issue's 5%**. Released at rest with the
+lowest leg point on the surface, it stops where the work of its weight equals the work against the
+resistance (41.5 mm from the level force curve; measured 41.9 mm, chassis centre 29.9 mm: 1.9 times
+the balance depth, the plastic-drop result the plate tests also show) and stays there (creep 4e-8
+mm/s, joint speeds under 2e-3). Held horizontally while lowered (rotation free) it meets its weight
+at 22.2 mm; released, it slides 1.3 mm forward and sinks to 24.4 mm (3.6% past the free balance),
+the grains yielding under the combined load: the earlier miss (a weld-held level robot released at
+22.1 mm settled with its lowest leg point at 26.6 mm, +20%) was a balance that was not the free
+robot's. Without static support it does not come to rest: it chatters in roll (±0.37 rad/s, the sign
+flipping every step) and at the hips, the damping bound at rest (dt < 2 m v_reg / F_y) broken about
+a hundredfold for buried legs on their hinges; released from the free balance it sinks on to 49.6 mm
+(lowest point 53 mm, chassis centre 22.2 mm) and slides forward at 4 mm/s.""".splitlines()
 
 # FIXED PROSE: the stability tests (tests/stability/) and the dynamic-term note.
 FIXED_STABILITY_TESTS = """\
