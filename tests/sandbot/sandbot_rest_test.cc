@@ -20,7 +20,8 @@
 //  - Lowered by that rig to its balance, held 0.3 s and released, with static support: it rests at
 //    a sinkage of 23.67 mm (+0.5%; lowest point 25.69 mm, +0.5%), creep 9e-4 mm/s and drift
 //    6e-4 mm/s over 10 s (the end of its settling: it moves by under 1 um over the next 35 s),
-//    largest joint speed 5e-10. The 5% is asserted.
+//    largest joint speed 5e-10. The 5% is asserted. (At 0.5 and 2 ms the balance is the
+//    same within 0.1% and the rest within 1% of it, creep at most 0.011 mm/s: checked once.)
 //  - Released on the surface, with static support: it sinks to where the work of gravity equals
 //    the work against the resistance (41.9 mm against 41.5 from the level curve; a plastic medium
 //    does not spring back, as for the plates of tests/plugin/rest_test.cc), and stays there.
