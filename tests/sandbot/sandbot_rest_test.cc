@@ -14,9 +14,9 @@
 //    0.3 mm per mm of sinking and pitches nose-down, and along that oblique motion its legs need
 //    more depth: its vertical granular force equals its weight at a sinkage of 23.56 mm (lowest
 //    leg point 25.55 mm), pitched 0.96 degrees, 7.4 mm forward of where it started (the same at
-//    0.5 and 2 cm/s within 0.2%, with the carrier at 0.1 or 0.5 kg, and with static support off).
-//    A heavily damped settle of the free robot (a vertical damper W / (1 cm/s), removed after
-//    15 s) stops at 23.54 mm (lowest point 25.45 mm): the same balance by another route.
+//    0.5 and 2 cm/s within 0.2%, with the carrier at 0.1 or 0.5 kg, and at 1 cm/s without static
+//    support). A heavily damped settle of the free robot (a vertical damper W / (1 cm/s), removed
+//    after 15 s) stops at 23.54 mm (lowest point 25.45 mm): the same balance by another route.
 //  - Lowered by that rig to its balance, held 0.3 s and released, with static support: it rests at
 //    a sinkage of 23.67 mm (+0.5%; lowest point 25.69 mm, +0.5%), creep 9e-4 mm/s and drift
 //    6e-4 mm/s over 10 s (the end of its settling: it moves by under 1 um over the next 35 s),
