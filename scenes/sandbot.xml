@@ -25,9 +25,10 @@
      coloured as deeper grains; the free and tracking cameras look from ahead and to the left.
 
      regularization_speed: the plugin's default, 1 mm/s, written out. The legs move at 0.1-3 m/s,
-     so 0.1, 1 and 10 mm/s give the same walking speed to 0.1%. Standing still on its six legs, the
-     robot shows no chatter at 1 ms (its vertical velocity does not change sign over a second); it
-     creeps down by under 0.1 mm/s after a few seconds, the regularised law's creep at rest. -->
+     so 0.1, 1 and 10 mm/s give the same walking speed to 0.1%. Standing still on its six legs it
+     rests without creep thanks to the plugin's static support (on by default; without it the legs
+     chatter on their hinges and the robot slides forward at 4 mm/s:
+     tests/sandbot/sandbot_rest_test.cc). -->
 <mujoco model="sandbot on poppy seeds">
   <include file="../models/sandbot.xml"/>
   <option timestep="0.001"/>

@@ -17,7 +17,8 @@ constexpr double kArea = 0.05 * 0.05;
 std::string PlateScene(
     double mass, double depth, const std::string& extra = "",
     const std::string& option = "timestep=\"0.001\" integrator=\"implicitfast\"") {
-  // Static support is off by default: these tests turn it on unless `extra` says otherwise.
+  // Static support is on by default; these tests name it (so that they keep testing it) unless
+  // `extra` says otherwise.
   const std::string support =
       extra.empty() ? R"(<config key="static_support" value="true"/>)" : extra;
   const std::string config = R"(<config key="medium" value="poppy_seeds_loose"/>
