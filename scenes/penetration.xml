@@ -27,6 +27,9 @@
         <config key="medium" value="poppy_seeds"/>
         <config key="phi" value="0.58"/>
         <config key="surface" value="bed"/>
+        <!-- 5 mm, finer than the default for a box (2 cm), only for the drawing: 10 x 10 force
+             arrows under the plate. The force on a flat face is exact at any element size. -->
+        <config key="element_size" value="0.005"/>
       </instance>
     </plugin>
   </extension>

@@ -5,7 +5,7 @@
 <extension><plugin plugin="terradyn.granular"><instance name="bed">
   <config key="model" value="rft3d"/>
   <config key="medium" value="plastic_6mm"/>
-  <config key="element_size" value="0.005"/>
+  <config key="element_size" value="0.02"/>
   <config key="regularization_speed" value="0.001"/>
   <config key="surface" value="bed"/>
 </instance></plugin></extension>

@@ -145,7 +145,8 @@ def swimmer_section(results):
         "tubes (the robot's skin covers the joints: only the head meets the grains head-on). Buried",
         "with its mid-plane 8 cm deep in `plastic_6mm`, gravity on: the grains hold its weight.",
         "Model `rft3d` (Agarwal 2023: the law that needs no per-medium constants, and the one that",
-        "gets the lift signs of Fig. 4A right), time step 0.5 ms, 5 mm elements. Speed: the centre",
+        "gets the lift signs of Fig. 4A right), time step 0.5 ms, 2 cm elements (the plugin's",
+        "default for meshes). Speed: the centre",
         "of mass's travel along the body's mean axis over 2 cycles after 1 cycle of start-up;",
         "v_wave = f λ with λ the wave's length along the axis (0.370 m).",
         "",
@@ -169,7 +170,7 @@ def swimmer_section(results):
     bl = max(r["speed_m_s"] / r["frequency_hz"] / 0.5 for r in freq)
     rising = [r for r in segs if r["segments"] >= 3]
     mono = all(b["eta"] > a["eta"] for a, b in zip(rising, rising[1:]))
-    settings = "`rft3d`, `plastic_6mm`, 7 segments, 0.5 ms, 5 mm elements"
+    settings = "`rft3d`, `plastic_6mm`, 7 segments, 0.5 ms, 2 cm elements"
     lines += [
         "",
         "| N | " + " | ".join(f"{r['segments']:g}" for r in segs) + " |",
@@ -220,10 +221,25 @@ def swimmer_section(results):
             "any setting. `rft3d` is the one used above because it needs no per-medium constants",
             "and gets the lift signs of Fig. 4A right.",
         ]
+    check = results / "accuracy" / "swimmer.csv"
+    settings_check = ""
+    if check.exists():
+        acc = plotting.read_rows(check, text=("family", "knob", "integrator"))
+        base = next(r for r in acc if r["knob"] == "default")
+        quarter = next((r for r in acc if r["knob"] == "timestep"
+                        and abs(r["timestep"] - 0.00025) < 1e-12), None)
+        fine = next((r for r in acc if r["knob"] == "element_size"
+                     and abs(r["element_size"] - 0.0025) < 1e-12), None)
+        if quarter and fine:
+            settings_check = (
+                f"Settings check (1 Hz, 7 segments; `terradyn_accuracy`, docs/accuracy.md): "
+                f"η = {base['value']:.3f} at the settings above, a 0.25 ms step gives "
+                f"{quarter['value']:.3f} ({100 * (quarter['value'] / base['value'] - 1):+.1f}%), "
+                f"2.5 mm elements {fine['value']:.3f} "
+                f"({100 * (fine['value'] / base['value'] - 1):+.1f}%). ")
     lines += [
         "",
-        "Settings check (1 Hz, 7 segments): a 0.25 ms step gives η = 0.487 (+2%), 2.5 mm elements",
-        "0.477 (unchanged). Why η is higher than the robot's is not established; likely: resistive",
+        settings_check + "Why η is higher than the robot's is not established; likely: resistive",
         "force theory has no memory, so every segment pushes on undisturbed grains, where the DEM",
         "robot (within 8% of the real one) works in grains its own wave has already sheared. The",
         "rise with N is, presumably, the chain approaching the smooth serpenoid; N = 2 and 3",

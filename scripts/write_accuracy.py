@@ -75,6 +75,11 @@ def ratio_span(values):
     return lo if lo == hi else f"{lo}–{hi}"
 
 
+# Relative cost differences below this are the shared machine's noise (repeated runs moved by
+# tens of percent; within one run by about 10%) [assumed].
+COST_NOISE = 0.1
+
+
 class Family:
     """One family's rows (finite ones), its default, its Pareto front."""
 
@@ -83,9 +88,12 @@ class Family:
         self.rows = [r for r in plotting.read_rows(
             path, text=("family", "knob", "integrator")) if r["finite"]]
         self.default = next(r for r in self.rows if r["knob"] == "default")
+        # Static support off is not a candidate for the front: it gives up holding a load at
+        # rest, which none of the families measures (all of them move); its row is reported apart.
+        self.candidates = [r for r in self.rows if r["knob"] != "static_support"]
         front = set(plotting.pareto([(r["wall_s_per_sim_s"], r["relative_error"])
-                                     for r in self.rows]))
-        self.front = [r for r in self.rows
+                                     for r in self.candidates]))
+        self.front = [r for r in self.candidates
                       if (r["wall_s_per_sim_s"], r["relative_error"]) in front]
 
     def knob(self, knob, integrator=None):
@@ -106,15 +114,20 @@ class Family:
         return None
 
     def on_front(self, r):
-        return any(r is f for f in self.front)
+        """On the front, or within the cost noise of it (no row clearly dominates r)."""
+        return not self.dominators(r)
 
     def dominators(self, r):
-        """Rows at most as costly and as wrong as r, better in one, cheapest first."""
-        out = [o for o in self.rows if o is not r
-               and o["wall_s_per_sim_s"] <= r["wall_s_per_sim_s"]
-               and o["relative_error"] <= r["relative_error"]
-               and (o["wall_s_per_sim_s"] < r["wall_s_per_sim_s"]
-                    or o["relative_error"] < r["relative_error"])]
+        """Rows that clearly dominate r, cheapest first: at most as wrong (to 5%) and cheaper by
+        more than COST_NOISE, or as cheap (within it) and less wrong by more than 5%. Differences
+        within the noise of the shared machine, or of a few per cent of an error, do not count."""
+        def better(o):
+            cheaper = o["wall_s_per_sim_s"] < (1 - COST_NOISE) * r["wall_s_per_sim_s"]
+            as_cheap = o["wall_s_per_sim_s"] <= (1 + COST_NOISE) * r["wall_s_per_sim_s"]
+            as_good = o["relative_error"] <= 1.05 * r["relative_error"]
+            better_error = o["relative_error"] < 0.95 * r["relative_error"]
+            return (cheaper and as_good) or (as_cheap and better_error)
+        out = [o for o in self.candidates if o is not r and better(o)]
         return sorted(out, key=lambda o: o["wall_s_per_sim_s"])
 
     def exact_in_element_size(self):
@@ -178,14 +191,14 @@ def outliers_text(f):
 def swimmer_numbers(s):
     """The swimmer's time-step and element-size facts the prose and the table use."""
     fine = s.at(element_size=0.0025)            # 2.5 mm at the scene's 0.5 ms
-    quarter = s.at(timestep=0.00025)            # 5 mm at 0.25 ms
-    coarse = s.at(element_size=0.01)            # 1 cm at 0.5 ms
+    quarter = s.at(timestep=0.00025)            # the default size at 0.25 ms
+    finer = s.at(element_size=0.005)            # 5 mm at 0.5 ms
     d = s.default
     n = {"dt_error": fine["relative_error"] if fine else float("nan"),
-         "quarter": quarter, "coarse": coarse, "d": d}
-    n["coarse_cost"] = coarse["wall_s_per_sim_s"] / d["wall_s_per_sim_s"]
-    # 1 cm is as good as 5 mm when their errors differ by less than the reference's own error.
-    n["coarse_as_good"] = (coarse["relative_error"] - d["relative_error"]) < n["dt_error"]
+         "quarter": quarter, "finer": finer, "d": d}
+    n["finer_cost"] = finer["wall_s_per_sim_s"] / d["wall_s_per_sim_s"]
+    # The default is as good as 5 mm when their errors differ by less than the reference's own.
+    n["as_good"] = abs(finer["relative_error"] - d["relative_error"]) < n["dt_error"]
     return n
 
 
@@ -208,11 +221,17 @@ def recommended(f):
         return f"the defaults; 2.5 mm for {pct(r['relative_error'])}", d
     if f.name == "sandbot":
         r = f.at(timestep=0.0005)
+        # Coarser elements that stay within 0.5% (or the default's error) at under 0.9 of its cost.
+        coarse = [c for c in f.knob("element_size") if c["element_size"] > d["element_size"]
+                  and c["relative_error"] <= max(d["relative_error"], 0.005)
+                  and c["wall_s_per_sim_s"] < 0.9 * d["wall_s_per_sim_s"]]
+        if coarse:
+            c = min(coarse, key=lambda c: c["wall_s_per_sim_s"])
+            return (f"{mm(c['element_size'])} mm elements (its flat leg boxes); dt 0.5 ms for "
+                    f"{pct(r['relative_error'])}"), c
         return f"the defaults; dt 0.5 ms for {pct(r['relative_error'])}", d
     n = swimmer_numbers(f)
     q = f"0.25 ms for {pct(n['quarter']['relative_error'])}"
-    if n["coarse_as_good"] and n["coarse_cost"] < 0.5:
-        return f"1 cm elements at {mm(d['timestep'])} ms; {q}", n["coarse"]
     return f"the defaults; {q}", d
 
 
@@ -227,7 +246,8 @@ def reference(f):
         return f"finest run, 0.5 mm elements (1 mm is within {err(r['relative_error'])} of it)"
     if f.name == "sandbot":
         a, b = f.at(timestep=0.00025), f.at(element_size=0.0025)
-        return (f"finest run, 2.5 mm and 0.25 ms (5 mm at 0.25 ms is within "
+        return (f"finest run, 2.5 mm and 0.25 ms ({mm(f.default['element_size'])} mm at 0.25 ms "
+                f"is within "
                 f"{pct(a['relative_error'], 1)} of it, 2.5 mm at 1 ms within "
                 f"{pct(b['relative_error'], 1)})")
     n = swimmer_numbers(f)
@@ -246,12 +266,12 @@ def defaults_cell(f):
         return f"{pct(d['relative_error'])}, {status}; " + outliers_text(f)
     if f.name == "swimmer":
         n = swimmer_numbers(f)
-        c = n["coarse"]
-        tail = (f"1 cm elements: {pct(c['relative_error'])} against {pct(d['relative_error'])} at "
-                f"{fraction(n['coarse_cost'])} of the cost")
-        if n["coarse_as_good"]:
+        c = n["finer"]
+        tail = (f"5 mm elements: {pct(c['relative_error'])} against {pct(d['relative_error'])} at "
+                f"{n['finer_cost']:.0f}× the cost")
+        if n["as_good"]:
             tail += f", a difference within the reference's own {pct(n['dt_error'])}"
-        return f"5 mm {status}; {tail}"
+        return f"{status}; {tail}"
     if f.name == "drag":
         return f"{pct(d['relative_error'])}, {status}"
     return status
@@ -262,7 +282,8 @@ def recommended_section(fams):
         "## Recommended settings per family",
         "",
         "| family | reference | recommended | its error | its cost (wall s / sim s) | plugin "
-        "defaults (5 mm, 1 mm/s, 1 ms, implicitfast) |",
+        "defaults (elements 2 cm on boxes and meshes, 5 mm on curved geoms; 1 mm/s, 1 ms, "
+        "implicitfast) |",
         "|---|---|---|---|---|---|",
     ]
     for f in fams.values():
@@ -276,6 +297,8 @@ def recommended_section(fams):
 
 def words(items):
     items = list(items)
+    if not items:
+        return "none"
     return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
 
 
@@ -290,7 +313,8 @@ def front_prose(fams):
     on = [n for n, f in fams.items() if f.on_front(f.default)]
     off = [n for n in fams if n not in on]
     plates = [n for n in ("penetration", "drag") if n in fams and fams[n].exact_in_element_size()]
-    text = (f"The plugin's defaults (element_size 5 mm, regularization_speed 1 mm/s) sit on the "
+    text = (f"The plugin's defaults (element_size 2 cm on boxes and meshes, 5 mm on curved "
+            f"geoms; regularization_speed 1 mm/s) sit on the "
             f"front in {NUMBER[len(on)]} of the {NUMBER[len(fams)]} families "
             f"({words(NAME[n] for n in on)})")
     if off:
@@ -346,7 +370,8 @@ def front_prose(fams):
                  + ("first order" if 0.7 <= order <= 1.3 else f"order {order:.1f}")
                  + f"), so the reference at 0.25 ms is itself about {pct(n['dt_error'])} from the "
                  "dt → 0 limit (Richardson: the error halves with the step); the element size "
-                 f"moves it by {pct(moved)} at 0.25 ms (5 → 2.5 mm), and at 0.5 ms the "
+                 f"moves it by {pct(moved)} at 0.25 ms ({mm(s.default['element_size'])} → 2.5 "
+                 "mm), and at 0.5 ms the "
                  f"element-size rows ("
                  + ", ".join(sig(100 * e) for e in size_errors)
                  + "% for " + ", ".join(mm(r["element_size"]) for r in sizes) + " mm) "
@@ -354,21 +379,37 @@ def front_prose(fams):
                     f"reach {pct(max(size_errors))}, against the time-step error of "
                     f"{pct(n['dt_error'])}")
                  + ".")
-        c, d = n["coarse"], n["d"]
-        share = fraction(n["coarse_cost"])
-        if same_error(c, d) or c["relative_error"] < d["relative_error"]:
-            text += (f" There 1 cm elements cost {share} of 5 mm for the same accuracy or better: "
-                     "the element_size default is not on this family's front (it is on the "
-                     "others', and thin curved parts need it: lift).")
-        else:
-            text += (f" There 1 cm elements cost {share} of 5 mm for {pct(c['relative_error'])} "
-                     f"instead of {pct(d['relative_error'])}"
-                     + (f", a difference below the reference's own time-step error" if
-                        n["coarse_as_good"] else "")
-                     + ": the element_size default is "
-                     + ("on" if s.on_front(d) else "not on")
-                     + " this family's front, and thin curved parts need it (lift).")
+        c, d = n["finer"], n["d"]
+        text += (f" There 5 mm elements cost {n['finer_cost']:.0f}× the default's "
+                 f"{mm(d['element_size'])} mm for {pct(c['relative_error'])} instead of "
+                 f"{pct(d['relative_error'])}"
+                 + (", a difference below the reference's own time-step error" if n["as_good"]
+                    else "")
+                 + ".")
+    support = [(NAME[n], f.knob("static_support")[0]) for n, f in fams.items()
+               if f.knob("static_support")]
+    if support:
+        # FIXED PROSE: why the row is apart; the numbers are the CSVs'.
+        text += (" Static support (on by default) is kept off the fronts: turning it off gives up "
+                 "holding a load at rest, which none of these moving families measures. Turned "
+                 "off, the cost changes by "
+                 + ", ".join(f"{signed_pct(r['wall_s_per_sim_s'] / fams[key(n)].default['wall_s_per_sim_s'] - 1)}"
+                             f" ({n})" for n, r in support)
+                 + " (within the machine's run-to-run noise of tens of percent unless large) and "
+                 "the error goes from "
+                 + ", ".join(f"{pct(fams[key(n)].default['relative_error'])} to "
+                             f"{pct(r['relative_error'])} ({n})" for n, r in support)
+                 + ".")
     return wrap(text)
+
+
+def key(name):
+    """The family key of a display name (NAME's inverse)."""
+    return next(k for k, v in NAME.items() if v == name)
+
+
+def signed_pct(x):
+    return ("+" if x >= 0 else "−") + pct(abs(x))
 
 
 def wrap(text, width=100):
@@ -415,8 +456,8 @@ def sweeps_section(fams):
         "## The sweeps",
         "",
         # FIXED PROSE: the method.
-        "One knob at a time around the defaults (5 mm, 1 mm/s, 1 ms, implicitfast, static support "
-        "on); the time step with each",
+        "One knob at a time around the defaults (elements 2 cm on boxes and meshes, 5 mm on "
+        "curved geoms; 1 mm/s, 1 ms, implicitfast, static support on); the time step with each",
         "integrator. Cost: wall time per simulated second (the smallest of three repeats for the "
         "cheap",
         "scenes, one for SandBot) and the plugin's share of the step, both measured in the same "

@@ -69,14 +69,15 @@ def step_section(results):
         "",
         "| measurement | with the plugin | without | ratio | target |",
         "|---|---|---|---|---|",
-        f"| SandBot walking (φ 0.6, ω 16 rad/s, defaults: 5 mm elements, 1 ms) | {us(w_with)} µs "
+        f"| SandBot walking (φ 0.6, ω 16 rad/s, defaults: 2 cm elements on its boxes, 1 ms) | "
+        f"{us(w_with)} µs "
         f"/ step | {us(w_off)} µs (plugin disabled); {us(w_alone)} µs (robot alone) | "
         f"**×{ratio_off:.1f}**; ×{ratio_alone:.1f} | ≤ ×2: "
         + (f"**missed by {missed:.1f}×**" if ratio_off > 2 else "met") + " |",
     ]
     if swim:
         lines.append(
-            "| the swimmer (7 segments, 1 Hz, its defaults: rft3d, 5 mm elements, 0.5 ms; fully "
+            "| the swimmer (7 segments, 1 Hz, its defaults: rft3d, 2 cm elements, 0.5 ms; fully "
             f"buried) | {us(f(swim, 'with_s_per_step'))} µs / step | "
             f"{us(f(swim, 'without_s_per_step'))} µs (plugin disabled) | "
             f"**×{f(swim, 'ratio'):.0f}** | none set |")
@@ -106,25 +107,24 @@ def step_section(results):
     allow = nice(w_off / (ns * 1e-9))
     elements = int(float(memory["x"])) if memory else None
     acc = results / "accuracy" / "sandbot.csv"
-    coarse = ""
+    finer = ""
     if acc.exists():
         sb = Family(acc)
-        d, c1, c2 = sb.default, sb.at(element_size=0.01), sb.at(element_size=0.02)
-        coarse = (" (docs/accuracy.md: 1 cm elements cost "
-                  f"{sig(c1['wall_s_per_sim_s'])} against {sig(d['wall_s_per_sim_s'])} wall s per "
-                  f"simulated s, with {pct(c1['relative_error'])} instead of "
-                  f"{pct(d['relative_error'])} speed error; 2 cm: "
-                  f"{sig(c2['wall_s_per_sim_s'])}, {pct(c2['relative_error'])})")
-    why = (f"- **SandBot, why ×{ratio_off:.0f}:** {thousands(elements)} elements "
-           # FIXED: the split between chassis and legs (the app does not write it).
-           "(chassis 3,680, the 72 leg boxes 2,016); "
-           f"at about {ns:g} ns per active element (the scaling rows below; the rft law with "
-           f"MuJoCo's per-geom velocity), the {us(added, 0)} µs the plugin adds are about "
+        d, c5 = sb.default, sb.at(element_size=0.005)
+        if c5:
+            finer = (" (docs/accuracy.md: at the former 5 mm default SandBot costs "
+                     f"{sig(c5['wall_s_per_sim_s'])} against {sig(d['wall_s_per_sim_s'])} wall s "
+                     f"per simulated s at 2 cm, for {pct(c5['relative_error'])} instead of "
+                     f"{pct(d['relative_error'])} speed error)")
+    why = (f"- **SandBot, why ×{ratio_off:.1f}:** {thousands(elements)} elements (the chassis box "
+           "and the 72 leg boxes, at the 2 cm default for boxes"
+           f"{finer}); at about {ns:g} ns per active element (the scaling rows below; the rft law "
+           f"with MuJoCo's per-geom velocity), the {us(added, 0)} µs the plugin adds are about "
            f"{thousands(active)} active elements per step: the legs in the grains and the "
            "chassis' belly, which rides in them (scenes/sandbot.xml). MuJoCo's own step for this "
            f"robot is {us(w_off, 0)} µs, so ×2 would allow about {thousands(allow)} active "
-           f"elements. Coarser elements buy it back at an accuracy cost{coarse}; the target "
-           "itself is out of reach at the default resolution by the per-element cost above.")
+           "elements"
+           + ("; the target is missed by the per-element cost above." if ratio_off > 2 else "."))
     lines += [""] + ["  " + l if i else l for i, l in enumerate(wrap(why, 98))]
     if swim:
         s_added = f(swim, "with_s_per_step") - f(swim, "without_s_per_step")

@@ -52,7 +52,9 @@ std::string Num(double x) {
 }
 
 struct Knobs {
-  double element_size = 0.005;  // the plugin's defaults
+  // The plugin's defaults; element_size is set per family to the plugin's default for its geoms
+  // (2 cm for boxes and meshes, 5 mm for curved geoms) or the app's own choice (the swimmer).
+  double element_size = 0.005;
   double v_reg = 1e-3;
   double timestep = 1e-3;
   std::string integrator = "implicitfast";
@@ -451,41 +453,47 @@ int Main(int argc, char** argv) {
   Knobs fine_sandbot;
   fine_sandbot.element_size = 0.0025;
   fine_sandbot.timestep = 0.00025;
-  Knobs swimmer_base;  // apps/swimmer's own time step
+  Knobs swimmer_base;  // apps/swimmer's own time step, the plugin's element size for meshes
   swimmer_base.timestep = 0.0005;
+  swimmer_base.element_size = kDefaultFlatElementSize;
   Knobs fine_swimmer = swimmer_base;
   fine_swimmer.element_size = 0.0025;
   fine_swimmer.timestep = 0.00025;
+  Knobs flat_base;  // boxes: the plugin's default element size for flat-faced geoms
+  flat_base.element_size = kDefaultFlatElementSize;
   const std::vector<Family> families = {
       {"penetration",
        Penetration,
        true,
-       {0.0025, 0.01, 0.02},
+       {0.0025, 0.005, 0.01},
        {1e-4, 2.5e-4, 5e-4, 2e-3, 4e-3},
        {1e-4, 1e-2, 3e-2},
        integrators,
-       {}},
+       flat_base,  // (analytic: no converged reference)
+       flat_base},
       {"drag",
        Drag,
        true,
-       {0.0025, 0.01, 0.02},
+       {0.0025, 0.005, 0.01},
        {1e-4, 2.5e-4, 5e-4, 2e-3, 4e-3},
        {1e-4, 1e-2, 3e-2},
        integrators,
-       {}},
+       flat_base,  // (analytic: no converged reference)
+       flat_base},
       {"lift", Lift, false, {0.001, 0.0025, 0.01, 0.02}, {}, {1e-4, 1e-2, 3e-2}, {}, fine_lift},
       {"sandbot",
        Sandbot,
        false,
-       {0.0025, 0.01, 0.02},
+       {0.0025, 0.005, 0.01},
        {2.5e-4, 5e-4, 2e-3, 4e-3},
        {1e-4, 1e-2},
        {"implicitfast"},
-       fine_sandbot},
+       fine_sandbot,
+       flat_base},
       {"swimmer",
        SwimmerEta,
        false,
-       {0.0025, 0.01, 0.02},
+       {0.0025, 0.005, 0.01},
        {2.5e-4, 1e-3, 2e-3},
        {1e-4, 1e-2},
        {"implicitfast"},

@@ -45,8 +45,8 @@ struct SwimmerParams {
   double kp = 60, kv = 1;
   std::string model = "rft3d";
   std::string medium = "plastic_6mm";
-  double timestep = 0.0005;             // s [assumed; checked against 0.25 ms in docs/results.md]
-  double element_size = 0.005;          // m, the plugin's default
+  double timestep = 0.0005;    // s [assumed; checked against 0.25 ms in docs/results.md]
+  double element_size = 0.02;  // m, the plugin's default for meshes (5 mm: eta within 0.1%)
   double regularization_speed = 0.001;  // m/s, the plugin's default
   app::Config extra;                    // further plugin keys
 };

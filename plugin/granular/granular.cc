@@ -298,9 +298,18 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
       mesh.faces.assign(m->mesh_face + 3 * f0, m->mesh_face + 3 * (f0 + nf));
       spec.mesh = &mesh;
     }
-    total += CountElements(spec, element_size);
+    // The key sets every geom's size. By default flat-faced geoms take the coarser one, but no
+    // coarser than the memory's cells when memory is on: each element deposits in and reads one
+    // cell, so coarser elements would lump a face's disturbance into fewer cells.
+    const double flat = memory.memory ? std::min(kDefaultFlatElementSize, memory.params.cell)
+                                      : kDefaultFlatElementSize;
+    const bool flat_faced = shape == Shape::kBox || shape == Shape::kMesh;
+    const double size = r.Has("element_size") ? element_size
+                        : flat_faced          ? flat
+                                              : kDefaultElementSize;
+    total += CountElements(spec, size);
     if (total > kMaxElements) {
-      r.Fail("element_size", r.Has("element_size") ? r.Text("element_size") : Format(element_size),
+      r.Fail("element_size", r.Has("element_size") ? r.Text("element_size") : Format(size),
              "a size giving at most " + std::to_string(kMaxElements) + " elements in all",
              "too fine (at " + GeomLabel(m, geom) + ")");
       return fail();
@@ -308,7 +317,7 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
     if (g->bodies_.empty() || g->bodies_.back() != body) g->bodies_.push_back(body);
     TaggedGeom tg{geom, body, static_cast<int>(g->bodies_.size()) - 1, {}, {}, {}, {}};
     std::string error;
-    if (!Discretize(spec, element_size, &tg.elements, &error)) {
+    if (!Discretize(spec, size, &tg.elements, &error)) {
       r.FailMessage(GeomLabel(m, geom) + ": " + error);
       return fail();
     }

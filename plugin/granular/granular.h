@@ -28,7 +28,11 @@ namespace terradyn {
 inline constexpr char kGranularPluginName[] = "terradyn.granular";
 
 // Defaults of the config keys (justified in plugin/granular/README.md and docs/).
-inline constexpr double kDefaultElementSize = 0.005;         // m
+// element_size: 5 mm on geoms with curved faces (spheres, capsules, cylinders, ellipsoids), 2 cm
+// on geoms made only of flat faces (boxes, meshes), where clipping is exact at any size and
+// finer elements bought nothing measurable (docs/accuracy.md: plates, SandBot, the swimmer).
+inline constexpr double kDefaultElementSize = 0.005;         // m, curved
+inline constexpr double kDefaultFlatElementSize = 0.02;      // m, boxes and meshes
 inline constexpr double kDefaultRegularizationSpeed = 1e-3;  // m/s
 inline constexpr double kDefaultYieldDisplacement = 1e-4;    // m
 // Refuse scenes that would cut more elements than this (memory and load time), total.

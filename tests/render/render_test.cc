@@ -437,6 +437,55 @@ TEST(Render, DrawTogglesReachEveryInstance) {
   EXPECT_EQ(render::RenderOptions().ApplyDrawToggles(xml), xml);
 }
 
+// The default element size depends on the geom (plugin README, "Defaults"): 2 cm on boxes and
+// meshes, 5 mm on curved geoms, and with memory on no coarser than its cells. Counted from the
+// drawing (one marker per submerged element; mjv_updateScene needs no GL context), for a buried
+// 4 cm cube and a buried 1 cm sphere, against the same scenes with element_size given.
+int ElementMarkers(const std::string& config, const std::string& geom) {
+  const std::string base =
+      R"(<config key="medium" value="poppy_seeds"/><config key="phi" value="0.6"/>
+      <config key="surface" value="bed"/><config key="draw_forces" value="false"/>
+      <config key="draw_surface" value="false"/><config key="draw_elements" value="true"/>)";
+  std::string error;
+  mjModel* m =
+      LoadXml(Scene(base + config, "<body pos=\"0 0 -0.2\"><plugin instance=\"bed\"/><freejoint/>" +
+                                       geom + "</body>"),
+              &error);
+  EXPECT_NE(m, nullptr) << error;
+  if (!m) return -1;
+  mjData* d = mj_makeData(m);
+  mj_forward(m, d);
+  mjvOption opt;
+  mjvCamera cam;
+  mjvScene scn;
+  mjv_defaultOption(&opt);
+  mjv_defaultCamera(&cam);
+  mjv_defaultScene(&scn);
+  mjv_makeScene(m, &scn, 20000);
+  mjv_updateScene(m, d, &opt, nullptr, &cam, mjCAT_ALL, &scn);
+  const int n = PluginGeoms(scn)[mjGEOM_SPHERE];
+  mjv_freeScene(&scn);
+  mj_deleteData(d);
+  mj_deleteModel(m);
+  return n;
+}
+
+TEST(Render, DefaultElementSizeIsCoarseOnFlatGeomsAndFineOnCurvedOnes) {
+  const std::string cube = R"(<geom type="box" size="0.02 0.02 0.02"/>)";
+  const std::string ball = R"(<geom type="sphere" size="0.01"/>)";
+  const auto sized = [](const char* h) {
+    return std::string(R"(<config key="element_size" value=")") + h + "\"/>";
+  };
+  EXPECT_EQ(ElementMarkers("", cube), 24);  // 2 x 2 on each face
+  EXPECT_EQ(ElementMarkers("", cube), ElementMarkers(sized("0.02"), cube));
+  EXPECT_EQ(ElementMarkers("", ball), ElementMarkers(sized("0.005"), ball));
+  EXPECT_GT(ElementMarkers("", ball), ElementMarkers(sized("0.02"), ball));
+  const std::string memory = R"(<config key="memory" value="true"/>
+      <config key="memory_extent" value="-0.1 0.1 -0.1 0.1"/>)";
+  EXPECT_EQ(ElementMarkers(memory, cube), 96);  // 4 x 4 on each face: 1 cm cells
+  EXPECT_EQ(ElementMarkers(memory, cube), ElementMarkers(memory + sized("0.01"), cube));
+}
+
 TEST(Render, DrawKeysAreValidated) {
   const std::string plate = R"(<body><plugin instance="bed"/><freejoint/>
       <geom type="box" size="0.02 0.02 0.002"/></body>)";
