@@ -54,6 +54,14 @@ class ForceLaw {
                            const Eigen::Vector3d& velocity, double depth, double normal_spread,
                            double regularization_speed, double submerged = 1) const;
 
+  // The same with the unit direction `direction` of the motion and its speed `speed` > 0 given
+  // (what Traction computes first): GeomForce has both from its leading test, and the square root
+  // and divisions are a large share of an element's cost.
+  Eigen::Vector3d TractionAlong(const Eigen::Vector3d& normal, const Eigen::Vector3d& direction,
+                                double speed, const Eigen::Vector3d& velocity, double depth,
+                                double normal_spread, double regularization_speed,
+                                double submerged = 1) const;
+
   double regularization_speed() const { return v_reg_; }
   const DynamicTerm& dynamic() const { return dynamic_; }
 

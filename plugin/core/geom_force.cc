@@ -55,28 +55,29 @@ double TriangleSubmergedShare(double d0, double d1, double d2) {
   return 1 - lo * lo / ((mid - lo) * (hi - lo));            // all but the dry corner at `lo`
 }
 
-bool LeadingShare(const SurfaceElement& e, const Eigen::Matrix3d& rotation,
-                  const Eigen::Vector3d& velocity, Eigen::Vector3d* normal, double* share) {
+bool LeadingShare(const SurfaceElement& e, const Eigen::Vector3d& u, Eigen::Vector3d* normal,
+                  double* share) {
   *share = 1;
-  const double speed = velocity.norm();
-  if (!(speed > 0)) return false;
-  const double c = normal->dot(velocity) / speed;
+  const double c = normal->dot(u);
   if (c <= -e.normal_spread) return false;  // trailing all over
   if (c >= e.normal_spread) return true;    // leading all over
-  const Eigen::Vector3d u = velocity / speed;
-  const double spread =
-      std::abs(u.dot(rotation * e.normal_u)) + std::abs(u.dot(rotation * e.normal_v));
+  const double spread = std::abs(u.dot(e.normal_u)) + std::abs(u.dot(e.normal_v));
   const double hi = c + spread;  // largest n . u over the patch
   if (!(hi > 0)) return false;
   if (c - spread >= 0) return true;
   // n . u varies (to first order linearly) from c - spread to c + spread over the patch: the
-  // share with n . u > 0 leads. Its mean normal has n . u = hi / 2: turn the normal towards u.
+  // share with n . u > 0 leads. Its mean normal has n . u = hi / 2: turn the normal towards u,
+  // from acos(c) off u to acos(hi / 2). The turn's cosine and sine follow from the angle-difference
+  // identities with two square roots instead of two acos and a sincos (a fifth of the cost of a
+  // curved body's elements). hi / 2 > 1 gives NaN here as acos did.
   *share = hi / (2 * spread);
   const Eigen::Vector3d w = u - c * *normal;
   const double wn = w.norm();
   if (wn > 1e-12) {
-    const double turn = std::acos(std::clamp(c, -1.0, 1.0)) - std::acos(0.5 * hi);
-    *normal = std::cos(turn) * *normal + std::sin(turn) * (w / wn);
+    const double c0 = std::clamp(c, -1.0, 1.0), s0 = std::sqrt(1 - c0 * c0);
+    const double c1 = 0.5 * hi, s1 = std::sqrt(1 - c1 * c1);
+    const double cos_turn = c0 * c1 + s0 * s1, sin_turn = s0 * c1 - c0 * s1;
+    *normal = cos_turn * *normal + (sin_turn / wn) * w;
   }
   return true;
 }
@@ -91,7 +92,13 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
   const Eigen::Vector3d up = R.row(2).transpose();  // world z in the geom frame
   const double surface_depth = surface_height - motion.position.z();
   const bool dynamic = law.dynamic().lambda > 0;
-  const bool strained = !strain.linear.isZero(0) || !strain.angular.isZero(0);
+  // The direction of motion against the grains (the element's velocity plus the strain's, zero
+  // unless static support is on) is a rigid-body field a + b x c over the element centres c. The
+  // leading test runs in the geom frame, where c and the normals are stored (rotation keeps dot
+  // products), so that a trailing element is never rotated into the world.
+  const Eigen::Vector3d a = R.transpose() * (motion.linear_velocity + strain.linear);
+  const Eigen::Vector3d b = R.transpose() * (motion.angular_velocity + strain.angular);
+  constexpr double kTolerance2 = kLeadingTolerance * kLeadingTolerance;
   for (size_t i = 0; i < elements.size(); ++i) {
     const SurfaceElement& e = elements[i];
     if (element_forces) element_forces[i].setZero();
@@ -107,29 +114,35 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
       if (depth <= -(std::abs(hu) + std::abs(hv))) continue;
       effective = ParallelogramEffectiveDepth(depth, hu, hv);
     }
+    if (!(effective > 0)) continue;
+    const Eigen::Vector3d mg = a + b.cross(e.center);  // geom frame
+    const double nm = e.normal.dot(mg), m2 = mg.squaredNorm();
+    if (e.normal_spread == 0) {
+      // Flat: trailing, still or along the motion (within rounding) carries no stress.
+      if (!(nm > 0) || nm * nm <= kTolerance2 * m2) continue;
+    } else if (nm <= 0 && nm * nm >= e.normal_spread * e.normal_spread * m2) {
+      continue;  // a curved patch trailing all over (n . u <= -spread), before the square root
+    }
+    const double speed = std::sqrt(m2);
+    if (!(speed > 0)) continue;
+    const Eigen::Vector3d ug = mg * (1 / speed);
+    Eigen::Vector3d ng = e.normal;
+    double share = 1;
+    if (e.normal_spread != 0 && !LeadingShare(e, ug, &ng, &share)) continue;
     // The dynamic term acts on the submerged share of the area (only computed when it is on).
     const double submerged =
         !dynamic     ? 1
         : e.triangle ? TriangleSubmergedShare(depth + hu + 2 * hv / 3, depth - hu + 2 * hv / 3,
                                               depth - 4 * hv / 3)
                      : ParallelogramSubmergedShare(depth, hu, hv);
-    if (!(effective > 0)) continue;
     const Eigen::Vector3d r = R * e.center;
-    Eigen::Vector3d n = R * e.normal;
-    const Eigen::Vector3d v = motion.linear_velocity + motion.angular_velocity.cross(r);
-    // Direction of motion against the grains (no strain unless static support is on).
-    const Eigen::Vector3d m =
-        strained ? Eigen::Vector3d(v + strain.linear + strain.angular.cross(r)) : v;
-    double share = 1;
-    if (e.normal_spread == 0) {
-      // Flat: trailing, still or along the motion (within rounding) carries no stress.
-      const double nm = n.dot(m);
-      if (!(nm > 0) || nm * nm <= kLeadingTolerance * kLeadingTolerance * m.squaredNorm()) continue;
-    } else if (!LeadingShare(e, R, m, &n, &share)) {
-      continue;
-    }
+    // The element's own velocity enters only the dynamic term.
+    const Eigen::Vector3d v =
+        dynamic ? Eigen::Vector3d(motion.linear_velocity + motion.angular_velocity.cross(r))
+                : Eigen::Vector3d::Zero();
     Eigen::Vector3d f =
-        law.Traction(n, m, v, effective, e.normal_spread, v_reg, submerged) * (e.area * share);
+        law.TractionAlong(R * ng, R * ug, speed, v, effective, e.normal_spread, v_reg, submerged) *
+        (e.area * share);
     if (memory) {
       const Eigen::Vector3d p = motion.position + r;
       f *= memory->memory->Scale(memory->state, p.x(), p.y(), std::max(depth, 0.0), memory->time,

@@ -62,13 +62,14 @@ double TriangleSubmergedShare(double d0, double d1, double d2);
 // at +-1e-17) trail, instead of switching on and off by rounding with their full stress.
 inline constexpr double kLeadingTolerance = 1e-9;
 
-// Leading-edge rule for one element at world velocity `velocity`: false when it trails. A curved
-// patch that the boundary n . v = 0 crosses leads with the share *share of its area, evaluated at
-// the mean normal of that share (written to *normal, which holds the world normal on entry):
+// Leading-edge rule for a curved patch (normal_spread > 0) moving in the unit direction
+// `direction`, both in the geom frame (where the element is stored): false when it trails. A patch
+// that the boundary n . v = 0 crosses leads with the share *share of its area, evaluated at the
+// mean normal of that share (written to *normal, which holds the element's normal on entry):
 // without this, a patch would switch on or off whole as a curved body turns, an O(element size)
 // error and a jump in force. Flat elements keep the sharp rule (their normal is exact).
-bool LeadingShare(const SurfaceElement& e, const Eigen::Matrix3d& rotation,
-                  const Eigen::Vector3d& velocity, Eigen::Vector3d* normal, double* share);
+bool LeadingShare(const SurfaceElement& e, const Eigen::Vector3d& direction,
+                  Eigen::Vector3d* normal, double* share);
 
 // The medium memory an intruder reads (see medium_memory.h): the grid, its state, the time and
 // the intruder's id (its tagged body).
