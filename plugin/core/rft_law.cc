@@ -4,17 +4,6 @@
 #include <cmath>
 
 namespace terradyn {
-namespace {
-
-// Unit horizontal direction of a vector, or false when it is (nearly) vertical.
-bool Horizontal(const Eigen::Vector3d& a, Eigen::Vector3d* out) {
-  const double h = std::sqrt(a.x() * a.x() + a.y() * a.y());
-  if (!(h > 1e-12)) return false;
-  *out = Eigen::Vector3d(a.x() / h, a.y() / h, 0);
-  return true;
-}
-
-}  // namespace
 
 Alpha2d LiAlphaTrig(const RftCoefficients& c, double cos2b, double sin2b, double cosg,
                     double sing) {
@@ -83,44 +72,58 @@ double TreersSidewaysWeightFast(double v) { return Lookup(Tables().sideways, v);
 
 RftLaw::RftLaw(const RftCoefficients& coefficients, double regularization_speed,
                DynamicTerm dynamic)
-    : ForceLaw(regularization_speed, dynamic), c_(coefficients) {}
+    : ForceLaw(regularization_speed, dynamic),
+      c_(coefficients),
+      alpha_s_(coefficients.c01 + coefficients.c11 + coefficients.cm11) {}
 
 Eigen::Vector3d RftLaw::QuasiStatic(const Eigen::Vector3d& n, const Eigen::Vector3d& u,
                                     double depth, double) const {
   const double un = n.dot(u);
   if (!(un > 0)) return Eigen::Vector3d::Zero();
-  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
 
   // The element's vertical plane: spanned by z and e, the horizontal direction of the normal
-  // (of the velocity when the normal is vertical; any when both are).
-  Eigen::Vector3d e;
-  if (!Horizontal(n, &e) && !Horizontal(u, &e)) e = Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d side = z.cross(e);
-  const double us = u.dot(side);
-  const Eigen::Vector3d up = u - us * side;  // in-plane part of the unit velocity
-  const double wp = up.norm(), ws = std::abs(us);
+  // (of the velocity when the normal is vertical; any when both are). One reciprocal of |n_h|
+  // instead of two divisions: this is the hot path.
+  double ex = 1, ey = 0;
+  const double nh2 = n.x() * n.x() + n.y() * n.y();
+  if (nh2 > 1e-24) {  // |n_h| > 1e-12
+    const double inv = 1 / std::sqrt(nh2);
+    ex = n.x() * inv, ey = n.y() * inv;
+  } else {
+    const double uh2 = u.x() * u.x() + u.y() * u.y();
+    if (uh2 > 1e-24) {
+      const double inv = 1 / std::sqrt(uh2);
+      ex = u.x() * inv, ey = u.y() * inv;
+    }
+  }
+  // side = z x e. u = ur e + us side + uz z, so the in-plane part u_p = ur e + uz z.
+  const double us = ey * -u.x() + ex * u.y();
+  const double ur = ex * u.x() + ey * u.y(), uz = u.z();
+  const double wp = std::sqrt(ur * ur + uz * uz), ws = std::abs(us);
 
-  Eigen::Vector3d t = Eigen::Vector3d::Zero();
+  double tx = 0, ty = 0, tz = 0;
   if (wp > 1e-12) {
     // In-plane 2D RFT. r: horizontal direction of the in-plane motion (of e when it is vertical).
-    const double ur = up.dot(e);
-    const Eigen::Vector3d r = ur < 0 ? Eigen::Vector3d(-e) : e;
+    const double rs = ur < 0 ? -1.0 : 1.0;  // r = rs e
     // gamma > 0 moving down: cos g = |u_r| / |u_p|, sin g = -u_z / |u_p|.
-    const double cosg = std::abs(ur) / wp, sing = -up.z() / wp;
+    const double inv_wp = 1 / wp;
+    const double cosg = std::abs(ur) * inv_wp, sing = -uz * inv_wp;
     // Attack angle from the normal's in-plane components (n lies in the plane): the tangent
     // (n_z, -n_r), taken with a non-negative r component, is (cos b, sin b).
-    const double nr = n.dot(r), nz = n.z();
+    const double nr = rs * (n.x() * ex + n.y() * ey), nz = n.z();
     double cb = nz, sb = -nr;
     if (cb < 0 || (cb == 0 && sb < 0)) cb = -cb, sb = -sb;
     const Alpha2d a = LiAlphaTrig(c_, cb * cb - sb * sb, 2 * sb * cb, cosg, sing);
-    t += TreersInPlaneWeightFast(wp) * (-a.x * r + a.z * z);
+    const double w = TreersInPlaneWeightFast(wp);
+    const double radial = -w * a.x * rs;  // along e
+    tx = radial * ex, ty = radial * ey, tz = w * a.z;
   }
   if (ws > 1e-12) {
     // Sideways drag along the element's horizontal tangent, alpha_x(0, 0) of the 2D set.
-    const double alpha_s = c_.c01 + c_.c11 + c_.cm11;
-    t -= TreersSidewaysWeightFast(ws) * alpha_s * (us > 0 ? side : Eigen::Vector3d(-side));
+    const double drag = TreersSidewaysWeightFast(ws) * alpha_s_ * (us > 0 ? -1.0 : 1.0);
+    tx += drag * -ey, ty += drag * ex;  // along side = z x e
   }
-  return t * depth;
+  return Eigen::Vector3d(tx, ty, tz) * depth;
 }
 
 }  // namespace terradyn

@@ -52,6 +52,7 @@ class RftLaw : public ForceLaw {
 
  private:
   RftCoefficients c_;
+  double alpha_s_;  // the sideways drag, alpha_x(0, 0) = C01 + C11 + C-11 (Treers 2021)
 };
 
 }  // namespace terradyn
