@@ -20,6 +20,20 @@ struct DynamicTerm {
   double density = 0;  // bulk density of the medium, kg/m^3
 };
 
+// Leading, submerged elements handed to a law together (ForceLaw::QuasiStaticBatch), component by
+// component: world-frame unit normals n, unit directions of motion u (n . u > 0), effective depths
+// (> 0) and normal spreads in; the quasi-static tractions t out. GeomForce fills it on the stack
+// (compute allocates nothing): one virtual call per batch, and a loop over independent elements
+// whose square roots and divisions the processor overlaps, instead of one long chain per element.
+struct ElementBatch {
+  static constexpr int kCapacity = 32;
+  int count = 0;
+  double nx[kCapacity], ny[kCapacity], nz[kCapacity];
+  double ux[kCapacity], uy[kCapacity], uz[kCapacity];
+  double depth[kCapacity], normal_spread[kCapacity];
+  double tx[kCapacity], ty[kCapacity], tz[kCapacity];
+};
+
 class ForceLaw {
  public:
   // regularization_speed > 0 (m/s); the plugin validates it.
@@ -35,6 +49,10 @@ class ForceLaw {
   virtual Eigen::Vector3d QuasiStatic(const Eigen::Vector3d& normal,
                                       const Eigen::Vector3d& direction, double depth,
                                       double normal_spread) const = 0;
+
+  // QuasiStatic for each of the batch's elements, into its t; a law overrides it with the same
+  // arithmetic in a loop (the results are bit for bit QuasiStatic's).
+  virtual void QuasiStaticBatch(ElementBatch* batch) const;
 
   // Traction on an element moving with velocity `velocity` (m/s): zero unless normal . velocity
   // > 0, else QuasiStatic(normal, velocity / |velocity|, ...) tanh(|velocity| / v_reg) plus the

@@ -72,58 +72,93 @@ double TreersSidewaysWeightFast(double v) { return Lookup(Tables().sideways, v);
 
 RftLaw::RftLaw(const RftCoefficients& coefficients, double regularization_speed,
                DynamicTerm dynamic)
-    : ForceLaw(regularization_speed, dynamic),
-      c_(coefficients),
-      alpha_s_(coefficients.c01 + coefficients.c11 + coefficients.cm11) {}
+    : ForceLaw(regularization_speed, dynamic) {
+  // Li 2013's sums regrouped by the angle-sum identities (see LiAlphaTrig): with c = cos 2b,
+  // s = sin 2b,
+  //   alpha_x = cos g (C01 + (C11 + C-11) c) + s (D10 + (C-11 - C11) sin g)
+  //   alpha_z = A00 + A10 c + sin g (B01 + (B11 + B-11) c) + cos g s (B11 - B-11)
+  // (the same values up to rounding, in half the operations).
+  const RftCoefficients& k = coefficients;
+  f_ = {k.c01, k.c11 + k.cm11, k.d10,          k.cm11 - k.c11, k.a00,
+        k.a10, k.b01,          k.b11 + k.bm11, k.b11 - k.bm11};
+  // The sideways drag, alpha_x(0, 0) of the 2D set (Treers 2021).
+  alpha_s_ = k.c01 + k.c11 + k.cm11;
+}
 
-Eigen::Vector3d RftLaw::QuasiStatic(const Eigen::Vector3d& n, const Eigen::Vector3d& u,
-                                    double depth, double) const {
-  const double un = n.dot(u);
-  if (!(un > 0)) return Eigen::Vector3d::Zero();
-
+// The traction of QuasiStatic on scalars, shared by it and QuasiStaticBatch (inlined in both, so
+// the two agree bit for bit).
+inline void RftLaw::Traction3d(double nx, double ny, double nz, double ux, double uy, double uz,
+                               double depth, double* tx, double* ty, double* tz) const {
+  const WeightTables& tables = Tables();
+  *tx = *ty = *tz = 0;
+  if (!(nx * ux + ny * uy + nz * uz > 0)) return;
   // The element's vertical plane: spanned by z and e, the horizontal direction of the normal
-  // (of the velocity when the normal is vertical; any when both are). One reciprocal of |n_h|
-  // instead of two divisions: this is the hot path.
-  double ex = 1, ey = 0;
-  const double nh2 = n.x() * n.x() + n.y() * n.y();
+  // (of the velocity when the normal is vertical; any when both are). side = z x e; with
+  // u = ur e + us side + uz z, the in-plane part of u is u_p = ur e + uz z, |u_p| = wp.
+  double ex, ey, ur, us, wp, cosg, sing, ner;  // cos g, sin g: see below; ner = n . e
+  const double nh2 = nx * nx + ny * ny;
   if (nh2 > 1e-24) {  // |n_h| > 1e-12
-    const double inv = 1 / std::sqrt(nh2);
-    ex = n.x() * inv, ey = n.y() * inv;
+    // The hot path: with U = u . n_h = |n_h| ur and Q = U^2 + uz^2 |n_h|^2 = (|n_h| wp)^2, the
+    // two square roots (and then the two reciprocals) are independent of each other.
+    const double h = std::sqrt(nh2);
+    const double uu = nx * ux + ny * uy, q = uu * uu + uz * uz * nh2;
+    const double sq = std::sqrt(q);
+    const double inv_h = 1 / h, inv_sq = sq > 0 ? 1 / sq : 0.0;
+    ex = nx * inv_h, ey = ny * inv_h;
+    ur = uu * inv_h, us = (nx * uy - ny * ux) * inv_h;
+    wp = sq * inv_h;
+    // gamma > 0 moving down: cos g = |u_r| / |u_p|, sin g = -u_z / |u_p|.
+    cosg = std::abs(uu) * inv_sq, sing = -uz * h * inv_sq;
+    ner = h;
   } else {
-    const double uh2 = u.x() * u.x() + u.y() * u.y();
+    ex = 1, ey = 0;
+    const double uh2 = ux * ux + uy * uy;
     if (uh2 > 1e-24) {
       const double inv = 1 / std::sqrt(uh2);
-      ex = u.x() * inv, ey = u.y() * inv;
+      ex = ux * inv, ey = uy * inv;
     }
+    ur = ex * ux + ey * uy, us = ex * uy - ey * ux;
+    wp = std::sqrt(ur * ur + uz * uz);
+    const double inv_wp = wp > 0 ? 1 / wp : 0.0;
+    cosg = std::abs(ur) * inv_wp, sing = -uz * inv_wp;
+    ner = nx * ex + ny * ey;
   }
-  // side = z x e. u = ur e + us side + uz z, so the in-plane part u_p = ur e + uz z.
-  const double us = ey * -u.x() + ex * u.y();
-  const double ur = ex * u.x() + ey * u.y(), uz = u.z();
-  const double wp = std::sqrt(ur * ur + uz * uz), ws = std::abs(us);
-
-  double tx = 0, ty = 0, tz = 0;
+  const double ws = std::abs(us);
   if (wp > 1e-12) {
     // In-plane 2D RFT. r: horizontal direction of the in-plane motion (of e when it is vertical).
     const double rs = ur < 0 ? -1.0 : 1.0;  // r = rs e
-    // gamma > 0 moving down: cos g = |u_r| / |u_p|, sin g = -u_z / |u_p|.
-    const double inv_wp = 1 / wp;
-    const double cosg = std::abs(ur) * inv_wp, sing = -uz * inv_wp;
     // Attack angle from the normal's in-plane components (n lies in the plane): the tangent
     // (n_z, -n_r), taken with a non-negative r component, is (cos b, sin b).
-    const double nr = rs * (n.x() * ex + n.y() * ey), nz = n.z();
-    double cb = nz, sb = -nr;
+    double cb = nz, sb = -rs * ner;
     if (cb < 0 || (cb == 0 && sb < 0)) cb = -cb, sb = -sb;
-    const Alpha2d a = LiAlphaTrig(c_, cb * cb - sb * sb, 2 * sb * cb, cosg, sing);
-    const double w = TreersInPlaneWeightFast(wp);
-    const double radial = -w * a.x * rs;  // along e
-    tx = radial * ex, ty = radial * ey, tz = w * a.z;
+    const double c2 = cb * cb - sb * sb, s2 = 2 * sb * cb;
+    const double ax = cosg * (f_.c01 + f_.c_sum * c2) + s2 * (f_.d10 + f_.c_diff * sing);
+    const double az =
+        f_.a00 + f_.a10 * c2 + sing * (f_.b01 + f_.b_sum * c2) + cosg * s2 * f_.b_diff;
+    const double w = Lookup(tables.in_plane, wp);
+    const double radial = -w * ax * rs;  // along e
+    *tx = radial * ex, *ty = radial * ey, *tz = w * az;
   }
   if (ws > 1e-12) {
-    // Sideways drag along the element's horizontal tangent, alpha_x(0, 0) of the 2D set.
-    const double drag = TreersSidewaysWeightFast(ws) * alpha_s_ * (us > 0 ? -1.0 : 1.0);
-    tx += drag * -ey, ty += drag * ex;  // along side = z x e
+    // Sideways drag along the element's horizontal tangent side = (-ey, ex, 0).
+    const double drag = Lookup(tables.sideways, ws) * alpha_s_ * (us > 0 ? -1.0 : 1.0);
+    *tx -= drag * ey, *ty += drag * ex;
   }
-  return Eigen::Vector3d(tx, ty, tz) * depth;
+  *tx *= depth, *ty *= depth, *tz *= depth;
+}
+
+Eigen::Vector3d RftLaw::QuasiStatic(const Eigen::Vector3d& n, const Eigen::Vector3d& u,
+                                    double depth, double) const {
+  Eigen::Vector3d t;
+  Traction3d(n.x(), n.y(), n.z(), u.x(), u.y(), u.z(), depth, &t.x(), &t.y(), &t.z());
+  return t;
+}
+
+void RftLaw::QuasiStaticBatch(ElementBatch* b) const {
+  for (int k = 0; k < b->count; ++k) {
+    Traction3d(b->nx[k], b->ny[k], b->nz[k], b->ux[k], b->uy[k], b->uz[k], b->depth[k], &b->tx[k],
+               &b->ty[k], &b->tz[k]);
+  }
 }
 
 }  // namespace terradyn

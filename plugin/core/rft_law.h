@@ -49,10 +49,18 @@ class RftLaw : public ForceLaw {
 
   Eigen::Vector3d QuasiStatic(const Eigen::Vector3d& normal, const Eigen::Vector3d& direction,
                               double depth, double normal_spread) const override;
+  void QuasiStaticBatch(ElementBatch* batch) const override;
 
  private:
-  RftCoefficients c_;
-  double alpha_s_;  // the sideways drag, alpha_x(0, 0) = C01 + C11 + C-11 (Treers 2021)
+  void Traction3d(double nx, double ny, double nz, double ux, double uy, double uz, double depth,
+                  double* tx, double* ty, double* tz) const;
+
+  // Li 2013's coefficients regrouped for the hot path (see the constructor).
+  struct Fourier {
+    double c01, c_sum, d10, c_diff, a00, a10, b01, b_sum, b_diff;
+  };
+  Fourier f_;
+  double alpha_s_;  // the sideways drag, alpha_x(0, 0) = C01 + C11 + C-11
 };
 
 }  // namespace terradyn
