@@ -82,16 +82,31 @@ bool LeadingShare(const SurfaceElement& e, const Eigen::Vector3d& u, Eigen::Vect
   return true;
 }
 
+namespace {
+
+// What GeomForce keeps of each element in an ElementBatch until the law has filled it.
+struct PendingElements {
+  int index[ElementBatch::kCapacity];
+  Eigen::Vector3d r[ElementBatch::kCapacity];         // centre from the geom centre, world, m
+  Eigen::Vector3d velocity[ElementBatch::kCapacity];  // world, m/s (dynamic term only)
+  double scale[ElementBatch::kCapacity];              // area x leading share, m^2
+  double speed[ElementBatch::kCapacity];              // of the motion against the grains, m/s
+  double submerged[ElementBatch::kCapacity];          // share of the area below the surface
+  double depth[ElementBatch::kCapacity];              // of the centre, m (medium memory only)
+};
+
+}  // namespace
+
 Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& motion,
                  double surface_height, const ForceLaw& law, const Twist& strain,
                  double regularization_speed, Eigen::Vector3d* element_forces,
                  const MemoryView* memory) {
   const double v_reg = regularization_speed > 0 ? regularization_speed : law.regularization_speed();
-  Wrench w;
   const Eigen::Matrix3d& R = motion.rotation;
   const Eigen::Vector3d up = R.row(2).transpose();  // world z in the geom frame
   const double surface_depth = surface_height - motion.position.z();
-  const bool dynamic = law.dynamic().lambda > 0;
+  const DynamicTerm dynamic_term = law.dynamic();
+  const bool dynamic = dynamic_term.lambda > 0;
   // The direction of motion against the grains (the element's velocity plus the strain's, zero
   // unless static support is on) is a rigid-body field a + b x c over the element centres c. The
   // leading test runs in the geom frame, where c and the normals are stored (rotation keeps dot
@@ -99,6 +114,41 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
   const Eigen::Vector3d a = R.transpose() * (motion.linear_velocity + strain.linear);
   const Eigen::Vector3d b = R.transpose() * (motion.angular_velocity + strain.angular);
   constexpr double kTolerance2 = kLeadingTolerance * kLeadingTolerance;
+
+  // Leading, submerged elements go to the law in batches (ElementBatch); the sums run in element
+  // order, so the result does not depend on where a batch ends.
+  ElementBatch batch;
+  PendingElements pending;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+  int active = 0;
+  const auto flush = [&]() {
+    law.QuasiStaticBatch(&batch);
+    for (int k = 0; k < batch.count; ++k) {
+      // The rest of ForceLaw::TractionAlong: the onset (tanh(x) = 1 to double precision for
+      // x > 20) and the dynamic term.
+      Eigen::Vector3d t(batch.tx[k], batch.ty[k], batch.tz[k]);
+      const double speed = pending.speed[k];
+      if (speed < 20 * v_reg) t *= std::tanh(speed / v_reg);
+      if (dynamic) {
+        const Eigen::Vector3d n(batch.nx[k], batch.ny[k], batch.nz[k]);
+        const double vn = n.dot(pending.velocity[k]);
+        if (vn > 0)
+          t -= pending.submerged[k] * dynamic_term.lambda * dynamic_term.density * vn * vn * n;
+      }
+      Eigen::Vector3d f = t * pending.scale[k];
+      const Eigen::Vector3d& r = pending.r[k];
+      if (memory) {
+        const Eigen::Vector3d p = motion.position + r;
+        f *= memory->memory->Scale(memory->state, p.x(), p.y(), pending.depth[k], memory->time,
+                                   memory->id);
+      }
+      if (element_forces) element_forces[pending.index[k]] = f;
+      force += f;
+      torque += r.cross(f);
+    }
+    batch.count = 0;
+  };
+
   for (size_t i = 0; i < elements.size(); ++i) {
     const SurfaceElement& e = elements[i];
     if (element_forces) element_forces[i].setZero();
@@ -129,30 +179,35 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
     Eigen::Vector3d ng = e.normal;
     double share = 1;
     if (e.normal_spread != 0 && !LeadingShare(e, ug, &ng, &share)) continue;
-    // The dynamic term acts on the submerged share of the area (only computed when it is on).
-    const double submerged =
-        !dynamic     ? 1
-        : e.triangle ? TriangleSubmergedShare(depth + hu + 2 * hv / 3, depth - hu + 2 * hv / 3,
+    ++active;
+    const Eigen::Vector3d n = R * ng, u = R * ug;
+    // Rounding in the world frame can still make n . u <= 0: no stress (ForceLaw's contract).
+    if (!(n.dot(u) > 0)) continue;
+    const int k = batch.count++;
+    batch.nx[k] = n.x(), batch.ny[k] = n.y(), batch.nz[k] = n.z();
+    batch.ux[k] = u.x(), batch.uy[k] = u.y(), batch.uz[k] = u.z();
+    batch.depth[k] = effective;
+    batch.normal_spread[k] = e.normal_spread;
+    pending.index[k] = static_cast<int>(i);
+    pending.r[k] = R * e.center;
+    pending.scale[k] = e.area * share;
+    pending.speed[k] = speed;
+    if (dynamic) {
+      // The element's own velocity, and the submerged share of the area the dynamic term acts on.
+      pending.velocity[k] = motion.linear_velocity + motion.angular_velocity.cross(pending.r[k]);
+      pending.submerged[k] =
+          e.triangle ? TriangleSubmergedShare(depth + hu + 2 * hv / 3, depth - hu + 2 * hv / 3,
                                               depth - 4 * hv / 3)
                      : ParallelogramSubmergedShare(depth, hu, hv);
-    const Eigen::Vector3d r = R * e.center;
-    // The element's own velocity enters only the dynamic term.
-    const Eigen::Vector3d v =
-        dynamic ? Eigen::Vector3d(motion.linear_velocity + motion.angular_velocity.cross(r))
-                : Eigen::Vector3d::Zero();
-    Eigen::Vector3d f =
-        law.TractionAlong(R * ng, R * ug, speed, v, effective, e.normal_spread, v_reg, submerged) *
-        (e.area * share);
-    if (memory) {
-      const Eigen::Vector3d p = motion.position + r;
-      f *= memory->memory->Scale(memory->state, p.x(), p.y(), std::max(depth, 0.0), memory->time,
-                                 memory->id);
     }
-    if (element_forces) element_forces[i] = f;
-    w.force += f;
-    w.torque += r.cross(f);
-    ++w.active_elements;
+    pending.depth[k] = std::max(depth, 0.0);
+    if (batch.count == ElementBatch::kCapacity) flush();
   }
+  if (batch.count > 0) flush();
+  Wrench w;
+  w.force = force;
+  w.torque = torque;
+  w.active_elements = active;
   return w;
 }
 
