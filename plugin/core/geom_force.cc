@@ -68,13 +68,13 @@ bool LeadingShare(const SurfaceElement& e, const Eigen::Vector3d& u, Eigen::Vect
   // n . u varies (to first order linearly) from c - spread to c + spread over the patch: the
   // share with n . u > 0 leads. Its mean normal has n . u = hi / 2: turn the normal towards u,
   // from acos(c) off u to acos(hi / 2). The turn's cosine and sine follow from the angle-difference
-  // identities with two square roots instead of two acos and a sincos (a fifth of the cost of a
+  // identities and one square root, instead of two acos and a sincos (a fifth of the cost of a
   // curved body's elements). hi / 2 > 1 gives NaN here as acos did.
   *share = hi / (2 * spread);
   const Eigen::Vector3d w = u - c * *normal;
-  const double wn = w.norm();
+  const double wn = w.norm();  // sin acos(c), since u and the normal are unit vectors
   if (wn > 1e-12) {
-    const double c0 = std::clamp(c, -1.0, 1.0), s0 = std::sqrt(1 - c0 * c0);
+    const double c0 = std::clamp(c, -1.0, 1.0), s0 = wn;
     const double c1 = 0.5 * hi, s1 = std::sqrt(1 - c1 * c1);
     const double cos_turn = c0 * c1 + s0 * s1, sin_turn = s0 * c1 - c0 * s1;
     *normal = cos_turn * *normal + (sin_turn / wn) * w;
@@ -161,8 +161,11 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
       effective = TriangleEffectiveDepth(depth + hu + 2 * hv / 3, depth - hu + 2 * hv / 3,
                                          depth - 4 * hv / 3);
     } else {
-      if (depth <= -(std::abs(hu) + std::abs(hv))) continue;
-      effective = ParallelogramEffectiveDepth(depth, hu, hv);
+      const double span = std::abs(hu) + std::abs(hv);
+      if (depth <= -span) continue;
+      // Wholly submerged (most elements of a buried geom): no call, whose register spills cost
+      // as much as the rest of the test.
+      effective = depth >= span ? depth : ParallelogramEffectiveDepth(depth, hu, hv);
     }
     if (!(effective > 0)) continue;
     const Eigen::Vector3d mg = a + b.cross(e.center);  // geom frame
@@ -178,7 +181,12 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
     const Eigen::Vector3d ug = mg * (1 / speed);
     Eigen::Vector3d ng = e.normal;
     double share = 1;
-    if (e.normal_spread != 0 && !LeadingShare(e, ug, &ng, &share)) continue;
+    if (e.normal_spread != 0) {
+      // LeadingShare's first tests inline: only patches that the boundary n . u = 0 crosses call.
+      const double c = ng.dot(ug);
+      if (c <= -e.normal_spread) continue;
+      if (c < e.normal_spread && !LeadingShare(e, ug, &ng, &share)) continue;
+    }
     ++active;
     const Eigen::Vector3d n = R * ng, u = R * ug;
     // Rounding in the world frame can still make n . u <= 0: no stress (ForceLaw's contract).
