@@ -119,4 +119,15 @@ Eigen::Vector3d Rft3dLaw::QuasiStatic(const Eigen::Vector3d& n, const Eigen::Vec
   return (xi_n_ * depth) * ResistivePart(Rft3dGenericAlpha(n, u), n, u, mu_s_);
 }
 
+// The base class's loop with QuasiStatic called directly (inlined here: no virtual call per
+// element).
+void Rft3dLaw::QuasiStaticBatch(ElementBatch* b) const {
+  for (int k = 0; k < b->count; ++k) {
+    const Eigen::Vector3d t = Rft3dLaw::QuasiStatic(Eigen::Vector3d(b->nx[k], b->ny[k], b->nz[k]),
+                                                    Eigen::Vector3d(b->ux[k], b->uy[k], b->uz[k]),
+                                                    b->depth[k], b->normal_spread[k]);
+    b->tx[k] = t.x(), b->ty[k] = t.y(), b->tz[k] = t.z();
+  }
+}
+
 }  // namespace terradyn

@@ -44,6 +44,7 @@ class Rft3dLaw : public ForceLaw {
 
   Eigen::Vector3d QuasiStatic(const Eigen::Vector3d& normal, const Eigen::Vector3d& direction,
                               double depth, double normal_spread) const override;
+  void QuasiStaticBatch(ElementBatch* batch) const override;
 
  private:
   double xi_n_, mu_s_;

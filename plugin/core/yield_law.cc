@@ -35,4 +35,15 @@ Eigen::Vector3d YieldLaw::QuasiStatic(const Eigen::Vector3d& n, const Eigen::Vec
   return t;
 }
 
+// The base class's loop with QuasiStatic called directly (inlined here: no virtual call per
+// element).
+void YieldLaw::QuasiStaticBatch(ElementBatch* b) const {
+  for (int k = 0; k < b->count; ++k) {
+    const Eigen::Vector3d t = YieldLaw::QuasiStatic(Eigen::Vector3d(b->nx[k], b->ny[k], b->nz[k]),
+                                                    Eigen::Vector3d(b->ux[k], b->uy[k], b->uz[k]),
+                                                    b->depth[k], b->normal_spread[k]);
+    b->tx[k] = t.x(), b->ty[k] = t.y(), b->tz[k] = t.z();
+  }
+}
+
 }  // namespace terradyn
