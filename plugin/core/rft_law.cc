@@ -85,17 +85,19 @@ RftLaw::RftLaw(const RftCoefficients& coefficients, double regularization_speed,
   alpha_s_ = k.c01 + k.c11 + k.cm11;
 }
 
-// The traction of QuasiStatic on scalars, shared by it and QuasiStaticBatch (inlined in both, so
-// the two agree bit for bit).
-inline void RftLaw::Traction3d(double nx, double ny, double nz, double ux, double uy, double uz,
-                               double depth, double* tx, double* ty, double* tz) const {
-  const WeightTables& tables = Tables();
-  *tx = *ty = *tz = 0;
-  if (!(nx * ux + ny * uy + nz * uz > 0)) return;
-  // The element's vertical plane: spanned by z and e, the horizontal direction of the normal
-  // (of the velocity when the normal is vertical; any when both are). side = z x e; with
-  // u = ur e + us side + uz z, the in-plane part of u is u_p = ur e + uz z, |u_p| = wp.
-  double ex, ey, ur, us, wp, cosg, sing, ner;  // cos g, sin g: see below; ner = n . e
+// The element's vertical plane, spanned by z and e, the horizontal direction of the normal (of the
+// velocity when the normal is vertical; any when both are); side = z x e. With
+// u = ur e + us side + uz z, the in-plane part of u is u_p = ur e + uz z, of length wp, and
+// ws = |us|. cos g = |u_r| / |u_p| and sin g = -u_z / |u_p| (gamma > 0 moving down); ner = n . e.
+struct RftLaw::Plane {
+  double ex, ey, ur, us, wp, ws, cosg, sing, ner;
+};
+
+// QuasiStatic in three steps on scalars, each inlined in QuasiStatic and in QuasiStaticBatch (so
+// the two agree bit for bit); the batch runs each step over all its elements, so that the table
+// look-ups of many elements are under way at once.
+inline RftLaw::Plane RftLaw::PlaneOf(double nx, double ny, double ux, double uy, double uz) {
+  Plane p;
   const double nh2 = nx * nx + ny * ny;
   if (nh2 > 1e-24) {  // |n_h| > 1e-12
     // The hot path: with U = u . n_h = |n_h| ur and Q = U^2 + uz^2 |n_h|^2 = (|n_h| wp)^2, the
@@ -104,60 +106,89 @@ inline void RftLaw::Traction3d(double nx, double ny, double nz, double ux, doubl
     const double uu = nx * ux + ny * uy, q = uu * uu + uz * uz * nh2;
     const double sq = std::sqrt(q);
     const double inv_h = 1 / h, inv_sq = sq > 0 ? 1 / sq : 0.0;
-    ex = nx * inv_h, ey = ny * inv_h;
-    ur = uu * inv_h, us = (nx * uy - ny * ux) * inv_h;
-    wp = sq * inv_h;
-    // gamma > 0 moving down: cos g = |u_r| / |u_p|, sin g = -u_z / |u_p|.
-    cosg = std::abs(uu) * inv_sq, sing = -uz * h * inv_sq;
-    ner = h;
+    p.ex = nx * inv_h, p.ey = ny * inv_h;
+    p.ur = uu * inv_h, p.us = (nx * uy - ny * ux) * inv_h;
+    p.wp = sq * inv_h;
+    p.cosg = std::abs(uu) * inv_sq, p.sing = -uz * h * inv_sq;
+    p.ner = h;
   } else {
-    ex = 1, ey = 0;
+    p.ex = 1, p.ey = 0;
     const double uh2 = ux * ux + uy * uy;
     if (uh2 > 1e-24) {
       const double inv = 1 / std::sqrt(uh2);
-      ex = ux * inv, ey = uy * inv;
+      p.ex = ux * inv, p.ey = uy * inv;
     }
-    ur = ex * ux + ey * uy, us = ex * uy - ey * ux;
-    wp = std::sqrt(ur * ur + uz * uz);
-    const double inv_wp = wp > 0 ? 1 / wp : 0.0;
-    cosg = std::abs(ur) * inv_wp, sing = -uz * inv_wp;
-    ner = nx * ex + ny * ey;
+    p.ur = p.ex * ux + p.ey * uy, p.us = p.ex * uy - p.ey * ux;
+    p.wp = std::sqrt(p.ur * p.ur + uz * uz);
+    const double inv_wp = p.wp > 0 ? 1 / p.wp : 0.0;
+    p.cosg = std::abs(p.ur) * inv_wp, p.sing = -uz * inv_wp;
+    p.ner = nx * p.ex + ny * p.ey;
   }
-  const double ws = std::abs(us);
-  if (wp > 1e-12) {
+  p.ws = std::abs(p.us);
+  return p;
+}
+
+// Treers' weights of the plane's two parts (0 for a part that is absent).
+inline double RftLaw::InPlaneWeightOf(const Plane& p) {
+  return p.wp > 1e-12 ? Lookup(Tables().in_plane, p.wp) : 0.0;
+}
+inline double RftLaw::SidewaysWeightOf(const Plane& p) {
+  return p.ws > 1e-12 ? Lookup(Tables().sideways, p.ws) : 0.0;
+}
+
+inline void RftLaw::Combine(const Plane& p, double nz, double in_plane_weight,
+                            double sideways_weight, double depth, double* tx, double* ty,
+                            double* tz) const {
+  *tx = *ty = *tz = 0;
+  if (p.wp > 1e-12) {
     // In-plane 2D RFT. r: horizontal direction of the in-plane motion (of e when it is vertical).
-    const double rs = ur < 0 ? -1.0 : 1.0;  // r = rs e
+    const double rs = p.ur < 0 ? -1.0 : 1.0;  // r = rs e
     // Attack angle from the normal's in-plane components (n lies in the plane): the tangent
     // (n_z, -n_r), taken with a non-negative r component, is (cos b, sin b).
-    double cb = nz, sb = -rs * ner;
+    double cb = nz, sb = -rs * p.ner;
     if (cb < 0 || (cb == 0 && sb < 0)) cb = -cb, sb = -sb;
     const double c2 = cb * cb - sb * sb, s2 = 2 * sb * cb;
-    const double ax = cosg * (f_.c01 + f_.c_sum * c2) + s2 * (f_.d10 + f_.c_diff * sing);
+    const double ax = p.cosg * (f_.c01 + f_.c_sum * c2) + s2 * (f_.d10 + f_.c_diff * p.sing);
     const double az =
-        f_.a00 + f_.a10 * c2 + sing * (f_.b01 + f_.b_sum * c2) + cosg * s2 * f_.b_diff;
-    const double w = Lookup(tables.in_plane, wp);
-    const double radial = -w * ax * rs;  // along e
-    *tx = radial * ex, *ty = radial * ey, *tz = w * az;
+        f_.a00 + f_.a10 * c2 + p.sing * (f_.b01 + f_.b_sum * c2) + p.cosg * s2 * f_.b_diff;
+    const double radial = -in_plane_weight * ax * rs;  // along e
+    *tx = radial * p.ex, *ty = radial * p.ey, *tz = in_plane_weight * az;
   }
-  if (ws > 1e-12) {
+  if (p.ws > 1e-12) {
     // Sideways drag along the element's horizontal tangent side = (-ey, ex, 0).
-    const double drag = Lookup(tables.sideways, ws) * alpha_s_ * (us > 0 ? -1.0 : 1.0);
-    *tx -= drag * ey, *ty += drag * ex;
+    const double drag = sideways_weight * alpha_s_ * (p.us > 0 ? -1.0 : 1.0);
+    *tx -= drag * p.ey, *ty += drag * p.ex;
   }
   *tx *= depth, *ty *= depth, *tz *= depth;
 }
 
 Eigen::Vector3d RftLaw::QuasiStatic(const Eigen::Vector3d& n, const Eigen::Vector3d& u,
                                     double depth, double) const {
+  if (!(n.dot(u) > 0)) return Eigen::Vector3d::Zero();
+  const Plane p = PlaneOf(n.x(), n.y(), u.x(), u.y(), u.z());
   Eigen::Vector3d t;
-  Traction3d(n.x(), n.y(), n.z(), u.x(), u.y(), u.z(), depth, &t.x(), &t.y(), &t.z());
+  Combine(p, n.z(), InPlaneWeightOf(p), SidewaysWeightOf(p), depth, &t.x(), &t.y(), &t.z());
   return t;
 }
 
 void RftLaw::QuasiStaticBatch(ElementBatch* b) const {
-  for (int k = 0; k < b->count; ++k) {
-    Traction3d(b->nx[k], b->ny[k], b->nz[k], b->ux[k], b->uy[k], b->uz[k], b->depth[k], &b->tx[k],
-               &b->ty[k], &b->tz[k]);
+  Plane planes[ElementBatch::kCapacity];
+  double in_plane[ElementBatch::kCapacity], sideways[ElementBatch::kCapacity];
+  const int count = b->count;
+  for (int k = 0; k < count; ++k) {
+    planes[k] = PlaneOf(b->nx[k], b->ny[k], b->ux[k], b->uy[k], b->uz[k]);
+  }
+  for (int k = 0; k < count; ++k) {
+    in_plane[k] = InPlaneWeightOf(planes[k]);
+    sideways[k] = SidewaysWeightOf(planes[k]);
+  }
+  for (int k = 0; k < count; ++k) {
+    if (!(b->nx[k] * b->ux[k] + b->ny[k] * b->uy[k] + b->nz[k] * b->uz[k] > 0)) {
+      b->tx[k] = b->ty[k] = b->tz[k] = 0;
+      continue;
+    }
+    Combine(planes[k], b->nz[k], in_plane[k], sideways[k], b->depth[k], &b->tx[k], &b->ty[k],
+            &b->tz[k]);
   }
 }
 

@@ -52,8 +52,12 @@ class RftLaw : public ForceLaw {
   void QuasiStaticBatch(ElementBatch* batch) const override;
 
  private:
-  void Traction3d(double nx, double ny, double nz, double ux, double uy, double uz, double depth,
-                  double* tx, double* ty, double* tz) const;
+  struct Plane;  // the element's vertical plane (rft_law.cc)
+  static Plane PlaneOf(double nx, double ny, double ux, double uy, double uz);
+  static double InPlaneWeightOf(const Plane& plane);
+  static double SidewaysWeightOf(const Plane& plane);
+  void Combine(const Plane& plane, double nz, double in_plane_weight, double sideways_weight,
+               double depth, double* tx, double* ty, double* tz) const;
 
   // Li 2013's coefficients regrouped for the hot path (see the constructor).
   struct Fourier {
