@@ -22,13 +22,6 @@ constexpr double kC3[20] = {-0.02634, -0.03436, 0.45256, 0.00835,  0.02553, -1.3
                             0.06790,  -0.16404, 0.02287, 0.02927,  0.95406, -0.00131, -0.11028,
                             0.01487,  -0.02730, 0.10911, -0.04097, 0.07881, -0.27519};
 
-bool Horizontal(const Eigen::Vector3d& a, Eigen::Vector3d* out) {
-  const double h = std::sqrt(a.x() * a.x() + a.y() * a.y());
-  if (!(h > 1e-12)) return false;
-  *out = Eigen::Vector3d(a.x() / h, a.y() / h, 0);
-  return true;
-}
-
 }  // namespace
 
 Eigen::Vector3d ResistivePart(const Eigen::Vector3d& alpha, const Eigen::Vector3d& n,
@@ -40,9 +33,10 @@ Eigen::Vector3d ResistivePart(const Eigen::Vector3d& alpha, const Eigen::Vector3
   const Eigen::Vector3d alpha_t = alpha - an * n;
   const double compression = std::min(an, 0.0);
   // Friction cone with the intruder's surface friction (Agarwal 2023).
-  const double tt = alpha_t.norm();
+  // Within the cone (most elements) no square root is needed.
+  const double tt2 = alpha_t.squaredNorm();
   const double limit = surface_friction * -compression;
-  const double cap = tt > limit ? (tt > 0 ? limit / tt : 0.0) : 1.0;
+  const double cap = tt2 > limit * limit ? limit / std::sqrt(tt2) : 1.0;
   Eigen::Vector3d t = compression * n + cap * alpha_t;
   // Safeguard: a fitted tangential part that still has a component along the motion is
   // projected out, so that t . u <= 0 holds for every direction (the test grid counts how often).
@@ -57,16 +51,24 @@ double Rft3dScale(double critical_density, double internal_friction) {
 }
 
 Eigen::Vector3d Rft3dGenericAlpha(const Eigen::Vector3d& n, const Eigen::Vector3d& u) {
-  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
-  Eigen::Vector3d r;
-  if (!Horizontal(u, &r) && !Horizontal(n, &r)) r = Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d theta = z.cross(r);
+  // r: the horizontal direction of u (of n when u is vertical; x when both are). |u_h| is also
+  // cos gamma below, and |n_h| is sin a: each square root is taken once, with one reciprocal.
+  const double cg = std::sqrt(u.x() * u.x() + u.y() * u.y());
+  const double nh = std::sqrt(n.x() * n.x() + n.y() * n.y());
+  double rx = 1, ry = 0;
+  if (cg > 1e-12) {
+    const double inv = 1 / cg;
+    rx = u.x() * inv, ry = u.y() * inv;
+  } else if (nh > 1e-12) {
+    const double inv = 1 / nh;
+    rx = n.x() * inv, ry = n.y() * inv;
+  }
+  const Eigen::Vector3d r(rx, ry, 0), theta(-ry, rx, 0), z = Eigen::Vector3d::UnitZ();  // z x r
   // The paper's angles enter only through their sines and cosines, which follow from the vectors
   // without trigonometric calls: with a = acos(n_z), cos a = n_z and sin a = |n_h|; beta is -a,
   // pi - a, a or -pi + a by the signs of n.r and n.z; gamma is the angle of u below the horizontal
   // (r is u's horizontal direction, or u is vertical); psi the angle of n_h from r towards theta.
-  const double nr = n.dot(r), nt = n.dot(theta), nz = n.z();
-  const double nh = std::sqrt(n.x() * n.x() + n.y() * n.y());
+  const double nr = n.x() * rx + n.y() * ry, nt = n.y() * rx - n.x() * ry, nz = n.z();
   double cb, sb;
   if (nr >= 0) {
     cb = nz >= 0 ? nz : -nz;
@@ -75,9 +77,12 @@ Eigen::Vector3d Rft3dGenericAlpha(const Eigen::Vector3d& n, const Eigen::Vector3
     cb = nz >= 0 ? nz : -nz;
     sb = nz >= 0 ? nh : -nh;
   }
-  const double cg = std::sqrt(u.x() * u.x() + u.y() * u.y()), sg = -u.z();
+  const double sg = -u.z();
   double cp = 1, sp = 0;
-  if (nh > 1e-12) cp = nr / nh, sp = nt / nh;
+  if (nh > 1e-12) {
+    const double inv = 1 / nh;
+    cp = nr * inv, sp = nt * inv;
+  }
   const double x1 = sg, x2 = cb, x3 = cp * cg * sb + sg * cb;
   const double T[20] = {1,
                         x1,
