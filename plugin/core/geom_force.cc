@@ -152,19 +152,23 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
   for (size_t i = 0; i < elements.size(); ++i) {
     const SurfaceElement& e = elements[i];
     if (element_forces) element_forces[i].setZero();
-    // Depth first: most elements of a partly buried geom are culled by two dot products.
+    // Depth first: most elements of a partly buried geom are culled by one dot product, and the
+    // clipping's two more are needed only where the surface may cut the element (reach).
     const double depth = surface_depth - up.dot(e.center);
-    const double hu = up.dot(e.half_u), hv = up.dot(e.half_v);
-    double effective;
-    if (e.triangle) {
+    if (depth <= -e.reach) continue;  // wholly above the surface
+    double hu = 0, hv = 0, effective;
+    if (!e.triangle && depth >= e.reach) {
+      effective = depth;  // wholly submerged: what ParallelogramEffectiveDepth returns
+    } else if (e.triangle) {
+      hu = up.dot(e.half_u), hv = up.dot(e.half_v);
       // Vertex depths from the centroid's (see SurfaceElement).
       effective = TriangleEffectiveDepth(depth + hu + 2 * hv / 3, depth - hu + 2 * hv / 3,
                                          depth - 4 * hv / 3);
     } else {
+      hu = up.dot(e.half_u), hv = up.dot(e.half_v);
       const double span = std::abs(hu) + std::abs(hv);
       if (depth <= -span) continue;
-      // Wholly submerged (most elements of a buried geom): no call, whose register spills cost
-      // as much as the rest of the test.
+      // Wholly submerged: no call, whose register spills cost as much as the rest of the test.
       effective = depth >= span ? depth : ParallelogramEffectiveDepth(depth, hu, hv);
     }
     if (!(effective > 0)) continue;
@@ -201,7 +205,8 @@ Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& 
     pending.scale[k] = e.area * share;
     pending.speed[k] = speed;
     if (dynamic) {
-      // The element's own velocity, and the submerged share of the area the dynamic term acts on.
+      // The element's own velocity, and the submerged share of the area the dynamic term acts on
+      // (a wholly submerged parallelogram left hu = hv = 0, which gives its share, 1).
       pending.velocity[k] = motion.linear_velocity + motion.angular_velocity.cross(pending.r[k]);
       pending.submerged[k] =
           e.triangle ? TriangleSubmergedShare(depth + hu + 2 * hv / 3, depth - hu + 2 * hv / 3,

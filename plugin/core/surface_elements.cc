@@ -315,6 +315,15 @@ bool Discretize(const ShapeSpec& spec, double element_size, std::vector<SurfaceE
     out->clear();
     return false;
   }
+  for (SurfaceElement& e : *out) {
+    // |up . h| <= |h| for a unit up; a triangle's vertices lie at -+half_u - 2/3 half_v and
+    // 4/3 half_v from its centroid. The margin covers the rounding of the dot products and of the
+    // float.
+    const double u = e.half_u.norm(), v = e.half_v.norm();
+    const double reach = (e.triangle ? u + 4 * v / 3 : u + v) * (1 + 1e-6);
+    e.reach = std::nextafter(static_cast<float>(reach), std::numeric_limits<float>::infinity());
+  }
+  static_assert(sizeof(SurfaceElement) == 168, "reach is meant to fit beside `triangle`");
   return true;
 }
 

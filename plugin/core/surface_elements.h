@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,13 @@ struct SurfaceElement {
   // center + half_u - 2/3 half_v and center + 4/3 half_v. Otherwise a parallelogram (or a patch
   // of a curved surface) spanned by center +- half_u +- half_v.
   bool triangle = false;
+  // An upper bound on how far the element reaches from its centre along any unit vector (the
+  // vertical in GeomForce): at least |up . half_u| + |up . half_v| for a parallelogram, the largest
+  // vertex offset for a triangle. GeomForce decides wholly submerged and wholly dry elements by it
+  // without the two dot products of the clipping. Discretize sets it; the default, infinity, makes
+  // GeomForce always take the exact path. A float, so that it fits beside `triangle` (the element
+  // stays 168 bytes); rounded up.
+  float reach = std::numeric_limits<float>::infinity();
 };
 
 // Discretize refuses to make more elements than this for one shape.
