@@ -105,7 +105,14 @@ inline RftLaw::Plane RftLaw::PlaneOf(double nx, double ny, double ux, double uy,
     const double h = std::sqrt(nh2);
     const double uu = nx * ux + ny * uy, q = uu * uu + uz * uz * nh2;
     const double sq = std::sqrt(q);
-    const double inv_h = 1 / h, inv_sq = sq > 0 ? 1 / sq : 0.0;
+    // Both reciprocals from one division (the divider is the busiest unit of the element loop).
+    double inv_h, inv_sq;
+    if (sq > 0) {
+      const double inv = 1 / (h * sq);
+      inv_h = sq * inv, inv_sq = h * inv;
+    } else {
+      inv_h = 1 / h, inv_sq = 0;
+    }
     p.ex = nx * inv_h, p.ey = ny * inv_h;
     p.ur = uu * inv_h, p.us = (nx * uy - ny * ux) * inv_h;
     p.wp = sq * inv_h;
