@@ -244,31 +244,65 @@ which must be NVIDIA's. Without the driver's EGL vendor file
 
 ## Force laws
 
-`build/bin/force_law_benchmark --benchmark_repetitions=3` (Google Benchmark; a 2 cm sphere buried
-10 cm deep, moving obliquely and turning, 2 mm elements, 755 of them active; medians of one run on
-the VM above, so the ratios are the result, not the absolute rates):
+`build/bin/force_law_benchmark` (Google Benchmark; a 2 cm sphere buried 10 cm deep, moving
+obliquely and turning, 2 mm elements, 755 of them active). Issue #5's optimisation, measured in one
+run on the VM above: the benchmark built from the commit before it (3d35327) and from the current
+code, alternated five times, five repetitions each; medians (the best repetitions give the same
+ratios within 0.01). The ratios are the result, not the absolute rates, which move by ±30% with the
+VM's load:
 
-| model | active elements per second, one core | cost relative to `yield` |
-|---|---|---|
-| `yield` | 13.4 M | 1 |
-| `rft` | 7.3 M | 1.8 |
-| `rft3d` | 5.4 M | 2.5 |
+| model | before: active elements per second, one core | after | speed-up | cost relative to `yield`, before → after |
+|---|---|---|---|---|
+| `yield` | 20.9 M | 36.6 M | ×1.75 | 1 → 1 |
+| `rft` | 14.4 M | 28.6 M | ×1.99 | 1.45 → 1.28 |
+| `rft3d` | 10.0 M | 13.6 M | ×1.36 | 2.09 → 2.69 |
 
-The hot paths use no trigonometric calls (angles enter through sines and cosines computed from the
-vectors; Treers' weights come from tables). A later run of the same benchmark (issue #5, machine
-loaded by other builds) gave 9.9 M, 7.7–8.0 M and 5.9–6.2 M.
+The same session's `terradyn_performance`, three runs alternating the old library
+(`LD_LIBRARY_PATH`) and the new one: SandBot walking 80 → 50 µs per step, ×15.8 → ×9.9 of the
+same scene with the plugin disabled (×17.4 → ×10.9 of the bare robot); lifted 1 cm, ×1.038 and
+×1.041 (unchanged). The next section, generated from `terradyn_performance`'s CSV, still shows
+the numbers from before this change.
 
-**Target missed:** the issue asks for 20 M `rft` evaluations per second per core; measured 7.3–8.0 M,
-2.5–2.7× short. The profile (`perf record` of the benchmark, rft; and of SandBot's walk, where
-the per-element work is 67% of the whole run) explains it: the element loop in `GeomForce` (depth
-test, rotating centre and normal, element velocity, the leading test) 25–27%, `RftLaw::QuasiStatic`
-20–27% (the element's vertical plane: two square roots and five divisions), the curved patches'
-leading share 20% (the benchmark's sphere; SandBot's flat boxes skip it), `ForceLaw::Traction` 9%
-(the onset's tanh and the direction's norm), Li's Fourier sum 5–6%, Treers' table look-ups 4.5–8%,
-the clipped depth 2%. No single part dominates, so 2.7× needs a different layout (elements of one
-geom in structure-of-arrays form, vectorised over elements) rather than local tuning. Tried and
-dropped: inlining the Fourier sum and table look-ups into `QuasiStatic` (no change within the
-noise, ±5%, interleaved with the unchanged library).""".splitlines()
+What changed (physics unchanged: results move by rounding only, every test passes unchanged,
+serial and threaded runs stay bit-identical):
+- `GeomForce` runs the depth and leading tests in the geom frame (the motion there is a rigid field
+  a + b × c over the element centres), so a trailing element is never rotated into the world; a
+  curved patch trailing all over is rejected before the square root. Each element's `reach` (set
+  by `Discretize`, a float beside `triangle`, so the element stays 168 bytes) decides wholly
+  submerged and wholly dry elements without the clipping's two dot products, and the common cases
+  (wholly submerged, leading or trailing all over) are decided inline instead of through calls
+  whose register spills cost as much as the test.
+- Leading elements go to the law in batches of 32 (`ForceLaw::QuasiStaticBatch`, on the stack:
+  nothing is allocated), one virtual call per batch. The sums stay in element order.
+  `RftLaw`'s batch runs in three passes (the element's vertical plane, Treers' table look-ups,
+  the traction), so that the square roots, divisions and look-ups of many elements overlap
+  instead of forming one chain per element. This and the restructuring of `GeomForce` into
+  loops of independent elements gave the largest steps.
+- Fewer square roots and divisions: the direction's speed once per element
+  (`ForceLaw::TractionAlong` takes it from the leading test); `RftLaw`'s plane with two
+  independent square roots and one division (five divisions before); the curved patch's turned
+  normal from the angle-difference identities and one square root instead of two `acos` and a
+  `sincos`; `rft3d`'s frame with each root once, and its friction cap without a root inside the
+  cone.
+- Li's Fourier sums regrouped at load by the angle-sum identities (half the operations; the same
+  coefficients, Li 2013).
+
+Tried and dropped (each interleaved with the code of the time): a second pass that collects
+candidates before the leading test (−4%), the plane's roots and reciprocals as SSE2 two-lane
+instructions (+3%), `-fno-math-errno` (+1%), four partial sums for `rft3d`'s polynomials (−4%),
+and earlier inlining the Fourier sum into `QuasiStatic` (no change).
+
+**Target:** the issue asks for 20 M `rft` evaluations per second per core, measured then at
+7.3–8.0 M on a loaded VM, a factor of 2.5–2.7. The factor reached is 2.0: applied to those
+numbers, 14.6–16 M, short by 1.25–1.37×. (In this quieter run the new code does 28.6 M, above
+20 M, but the old code did 14.4 M in the same run.) The remaining profile (`perf record` of the
+benchmark, rft): `GeomForce` 55% (the rotations into the world and the batch's stores about a
+quarter of it, the speed's square root and division, the leading test, the force and torque
+sums), `RftLaw::QuasiStaticBatch` 38% (the traction, the plane's roots, Treers' look-ups about a
+sixth of it: a 262 kB table read at random), `LeadingShare` (curved patches that the boundary
+crosses) 7%. The hot loop is now throughput-bound on scalar double arithmetic and the divider;
+the next factor needs SIMD over elements (x86-64's baseline is SSE2: two lanes; AVX2 would need
+a build for the machine, and FMA contraction would change rounding).""".splitlines()
 
 # FIXED PROSE: the medium-memory cost table (terradyn_sandbot --cost prints it; no CSV).
 FIXED_MEMORY = """\

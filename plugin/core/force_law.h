@@ -73,8 +73,9 @@ class ForceLaw {
                            double regularization_speed, double submerged = 1) const;
 
   // The same with the unit direction `direction` of the motion and its speed `speed` > 0 given
-  // (what Traction computes first): GeomForce has both from its leading test, and the square root
-  // and divisions are a large share of an element's cost.
+  // (what Traction computes first). GeomForce takes the same steps around QuasiStaticBatch, with
+  // the speed from its leading test: the square root and divisions are a large share of an
+  // element's cost.
   Eigen::Vector3d TractionAlong(const Eigen::Vector3d& normal, const Eigen::Vector3d& direction,
                                 double speed, const Eigen::Vector3d& velocity, double depth,
                                 double normal_spread, double regularization_speed,
