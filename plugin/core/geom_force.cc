@@ -55,91 +55,172 @@ double TriangleSubmergedShare(double d0, double d1, double d2) {
   return 1 - lo * lo / ((mid - lo) * (hi - lo));            // all but the dry corner at `lo`
 }
 
-bool LeadingShare(const SurfaceElement& e, const Eigen::Matrix3d& rotation,
-                  const Eigen::Vector3d& velocity, Eigen::Vector3d* normal, double* share) {
+bool LeadingShare(const SurfaceElement& e, const Eigen::Vector3d& u, Eigen::Vector3d* normal,
+                  double* share) {
   *share = 1;
-  const double speed = velocity.norm();
-  if (!(speed > 0)) return false;
-  const double c = normal->dot(velocity) / speed;
+  const double c = normal->dot(u);
   if (c <= -e.normal_spread) return false;  // trailing all over
   if (c >= e.normal_spread) return true;    // leading all over
-  const Eigen::Vector3d u = velocity / speed;
-  const double spread =
-      std::abs(u.dot(rotation * e.normal_u)) + std::abs(u.dot(rotation * e.normal_v));
+  const double spread = std::abs(u.dot(e.normal_u)) + std::abs(u.dot(e.normal_v));
   const double hi = c + spread;  // largest n . u over the patch
   if (!(hi > 0)) return false;
   if (c - spread >= 0) return true;
   // n . u varies (to first order linearly) from c - spread to c + spread over the patch: the
-  // share with n . u > 0 leads. Its mean normal has n . u = hi / 2: turn the normal towards u.
+  // share with n . u > 0 leads. Its mean normal has n . u = hi / 2: turn the normal towards u,
+  // from acos(c) off u to acos(hi / 2). The turn's cosine and sine follow from the angle-difference
+  // identities and one square root, instead of two acos and a sincos (a fifth of the cost of a
+  // curved body's elements). hi / 2 > 1 gives NaN here as acos did.
   *share = hi / (2 * spread);
   const Eigen::Vector3d w = u - c * *normal;
-  const double wn = w.norm();
+  const double wn = w.norm();  // sin acos(c), since u and the normal are unit vectors
   if (wn > 1e-12) {
-    const double turn = std::acos(std::clamp(c, -1.0, 1.0)) - std::acos(0.5 * hi);
-    *normal = std::cos(turn) * *normal + std::sin(turn) * (w / wn);
+    const double c0 = std::clamp(c, -1.0, 1.0), s0 = wn;
+    const double c1 = 0.5 * hi, s1 = std::sqrt(1 - c1 * c1);
+    const double cos_turn = c0 * c1 + s0 * s1, sin_turn = s0 * c1 - c0 * s1;
+    *normal = cos_turn * *normal + (sin_turn / wn) * w;
   }
   return true;
 }
+
+namespace {
+
+// What GeomForce keeps of each element in an ElementBatch until the law has filled it.
+struct PendingElements {
+  int index[ElementBatch::kCapacity];
+  Eigen::Vector3d r[ElementBatch::kCapacity];         // centre from the geom centre, world, m
+  Eigen::Vector3d velocity[ElementBatch::kCapacity];  // world, m/s (dynamic term only)
+  double scale[ElementBatch::kCapacity];              // area x leading share, m^2
+  double speed[ElementBatch::kCapacity];              // of the motion against the grains, m/s
+  double submerged[ElementBatch::kCapacity];          // share of the area below the surface
+  double depth[ElementBatch::kCapacity];              // of the centre, m (medium memory only)
+};
+
+}  // namespace
 
 Wrench GeomForce(const std::vector<SurfaceElement>& elements, const GeomMotion& motion,
                  double surface_height, const ForceLaw& law, const Twist& strain,
                  double regularization_speed, Eigen::Vector3d* element_forces,
                  const MemoryView* memory) {
   const double v_reg = regularization_speed > 0 ? regularization_speed : law.regularization_speed();
-  Wrench w;
   const Eigen::Matrix3d& R = motion.rotation;
   const Eigen::Vector3d up = R.row(2).transpose();  // world z in the geom frame
   const double surface_depth = surface_height - motion.position.z();
-  const bool dynamic = law.dynamic().lambda > 0;
-  const bool strained = !strain.linear.isZero(0) || !strain.angular.isZero(0);
+  const DynamicTerm dynamic_term = law.dynamic();
+  const bool dynamic = dynamic_term.lambda > 0;
+  // The direction of motion against the grains (the element's velocity plus the strain's, zero
+  // unless static support is on) is a rigid-body field a + b x c over the element centres c. The
+  // leading test runs in the geom frame, where c and the normals are stored (rotation keeps dot
+  // products), so that a trailing element is never rotated into the world.
+  const Eigen::Vector3d a = R.transpose() * (motion.linear_velocity + strain.linear);
+  const Eigen::Vector3d b = R.transpose() * (motion.angular_velocity + strain.angular);
+  constexpr double kTolerance2 = kLeadingTolerance * kLeadingTolerance;
+
+  // Leading, submerged elements go to the law in batches (ElementBatch); the sums run in element
+  // order, so the result does not depend on where a batch ends.
+  ElementBatch batch;
+  PendingElements pending;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+  int active = 0;
+  const auto flush = [&]() {
+    law.QuasiStaticBatch(&batch);
+    for (int k = 0; k < batch.count; ++k) {
+      // The rest of ForceLaw::TractionAlong: the onset (tanh(x) = 1 to double precision for
+      // x > 20) and the dynamic term.
+      Eigen::Vector3d t(batch.tx[k], batch.ty[k], batch.tz[k]);
+      const double speed = pending.speed[k];
+      if (speed < 20 * v_reg) t *= std::tanh(speed / v_reg);
+      if (dynamic) {
+        const Eigen::Vector3d n(batch.nx[k], batch.ny[k], batch.nz[k]);
+        const double vn = n.dot(pending.velocity[k]);
+        if (vn > 0)
+          t -= pending.submerged[k] * dynamic_term.lambda * dynamic_term.density * vn * vn * n;
+      }
+      Eigen::Vector3d f = t * pending.scale[k];
+      const Eigen::Vector3d& r = pending.r[k];
+      if (memory) {
+        const Eigen::Vector3d p = motion.position + r;
+        f *= memory->memory->Scale(memory->state, p.x(), p.y(), pending.depth[k], memory->time,
+                                   memory->id);
+      }
+      if (element_forces) element_forces[pending.index[k]] = f;
+      force += f;
+      torque += r.cross(f);
+    }
+    batch.count = 0;
+  };
+
   for (size_t i = 0; i < elements.size(); ++i) {
     const SurfaceElement& e = elements[i];
     if (element_forces) element_forces[i].setZero();
-    // Depth first: most elements of a partly buried geom are culled by two dot products.
+    // Depth first: most elements of a partly buried geom are culled by one dot product, and the
+    // clipping's two more are needed only where the surface may cut the element (reach).
     const double depth = surface_depth - up.dot(e.center);
-    const double hu = up.dot(e.half_u), hv = up.dot(e.half_v);
-    double effective;
-    if (e.triangle) {
+    if (depth <= -e.reach) continue;  // wholly above the surface
+    double hu = 0, hv = 0, effective;
+    if (!e.triangle && depth >= e.reach) {
+      effective = depth;  // wholly submerged: what ParallelogramEffectiveDepth returns
+    } else if (e.triangle) {
+      hu = up.dot(e.half_u), hv = up.dot(e.half_v);
       // Vertex depths from the centroid's (see SurfaceElement).
       effective = TriangleEffectiveDepth(depth + hu + 2 * hv / 3, depth - hu + 2 * hv / 3,
                                          depth - 4 * hv / 3);
     } else {
-      if (depth <= -(std::abs(hu) + std::abs(hv))) continue;
-      effective = ParallelogramEffectiveDepth(depth, hu, hv);
+      hu = up.dot(e.half_u), hv = up.dot(e.half_v);
+      const double span = std::abs(hu) + std::abs(hv);
+      if (depth <= -span) continue;
+      // Wholly submerged: no call, whose register spills cost as much as the rest of the test.
+      effective = depth >= span ? depth : ParallelogramEffectiveDepth(depth, hu, hv);
     }
-    // The dynamic term acts on the submerged share of the area (only computed when it is on).
-    const double submerged =
-        !dynamic     ? 1
-        : e.triangle ? TriangleSubmergedShare(depth + hu + 2 * hv / 3, depth - hu + 2 * hv / 3,
-                                              depth - 4 * hv / 3)
-                     : ParallelogramSubmergedShare(depth, hu, hv);
     if (!(effective > 0)) continue;
-    const Eigen::Vector3d r = R * e.center;
-    Eigen::Vector3d n = R * e.normal;
-    const Eigen::Vector3d v = motion.linear_velocity + motion.angular_velocity.cross(r);
-    // Direction of motion against the grains (no strain unless static support is on).
-    const Eigen::Vector3d m =
-        strained ? Eigen::Vector3d(v + strain.linear + strain.angular.cross(r)) : v;
-    double share = 1;
+    const Eigen::Vector3d mg = a + b.cross(e.center);  // geom frame
+    const double nm = e.normal.dot(mg), m2 = mg.squaredNorm();
     if (e.normal_spread == 0) {
       // Flat: trailing, still or along the motion (within rounding) carries no stress.
-      const double nm = n.dot(m);
-      if (!(nm > 0) || nm * nm <= kLeadingTolerance * kLeadingTolerance * m.squaredNorm()) continue;
-    } else if (!LeadingShare(e, R, m, &n, &share)) {
-      continue;
+      if (!(nm > 0) || nm * nm <= kTolerance2 * m2) continue;
+    } else if (nm <= 0 && nm * nm >= e.normal_spread * e.normal_spread * m2) {
+      continue;  // a curved patch trailing all over (n . u <= -spread), before the square root
     }
-    Eigen::Vector3d f =
-        law.Traction(n, m, v, effective, e.normal_spread, v_reg, submerged) * (e.area * share);
-    if (memory) {
-      const Eigen::Vector3d p = motion.position + r;
-      f *= memory->memory->Scale(memory->state, p.x(), p.y(), std::max(depth, 0.0), memory->time,
-                                 memory->id);
+    const double speed = std::sqrt(m2);
+    if (!(speed > 0)) continue;
+    const Eigen::Vector3d ug = mg * (1 / speed);
+    Eigen::Vector3d ng = e.normal;
+    double share = 1;
+    if (e.normal_spread != 0) {
+      // LeadingShare's first tests inline: only patches that the boundary n . u = 0 crosses call.
+      const double c = ng.dot(ug);
+      if (c <= -e.normal_spread) continue;
+      if (c < e.normal_spread && !LeadingShare(e, ug, &ng, &share)) continue;
     }
-    if (element_forces) element_forces[i] = f;
-    w.force += f;
-    w.torque += r.cross(f);
-    ++w.active_elements;
+    ++active;
+    const Eigen::Vector3d n = R * ng, u = R * ug;
+    // Rounding in the world frame can still make n . u <= 0: no stress (ForceLaw's contract).
+    if (!(n.dot(u) > 0)) continue;
+    const int k = batch.count++;
+    batch.nx[k] = n.x(), batch.ny[k] = n.y(), batch.nz[k] = n.z();
+    batch.ux[k] = u.x(), batch.uy[k] = u.y(), batch.uz[k] = u.z();
+    batch.depth[k] = effective;
+    batch.normal_spread[k] = e.normal_spread;
+    pending.index[k] = static_cast<int>(i);
+    pending.r[k] = R * e.center;
+    pending.scale[k] = e.area * share;
+    pending.speed[k] = speed;
+    if (dynamic) {
+      // The element's own velocity, and the submerged share of the area the dynamic term acts on
+      // (a wholly submerged parallelogram left hu = hv = 0, which gives its share, 1).
+      pending.velocity[k] = motion.linear_velocity + motion.angular_velocity.cross(pending.r[k]);
+      pending.submerged[k] =
+          e.triangle ? TriangleSubmergedShare(depth + hu + 2 * hv / 3, depth - hu + 2 * hv / 3,
+                                              depth - 4 * hv / 3)
+                     : ParallelogramSubmergedShare(depth, hu, hv);
+    }
+    pending.depth[k] = std::max(depth, 0.0);
+    if (batch.count == ElementBatch::kCapacity) flush();
   }
+  if (batch.count > 0) flush();
+  Wrench w;
+  w.force = force;
+  w.torque = torque;
+  w.active_elements = active;
   return w;
 }
 
