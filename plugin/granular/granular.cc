@@ -298,10 +298,12 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
       mesh.faces.assign(m->mesh_face + 3 * f0, m->mesh_face + 3 * (f0 + nf));
       spec.mesh = &mesh;
     }
-    // The key sets every geom's size. By default flat-faced geoms take the coarser one, but no
-    // coarser than the memory's cells when memory is on: each element deposits in and reads one
-    // cell, so coarser elements would lump a face's disturbance into fewer cells.
-    const double flat = memory.memory ? std::min(kDefaultFlatElementSize, memory.params.cell)
+    // The key sets every geom's size. By default flat-faced geoms take the coarser one, but with
+    // memory on half a memory cell at most: each element deposits in and reads one cell, so a
+    // cell is sampled by at least 2 x 2 elements of a face, the resolution (5 mm in 1 cm cells)
+    // at which memory_loosening and memory_relax_time were fitted (with 1 cm elements SandBot's
+    // loose beds already stall at omega 8; docs/results.md).
+    const double flat = memory.memory ? std::min(kDefaultFlatElementSize, memory.params.cell / 2)
                                       : kDefaultFlatElementSize;
     const bool flat_faced = shape == Shape::kBox || shape == Shape::kMesh;
     const double size = r.Has("element_size") ? element_size

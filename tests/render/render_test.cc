@@ -438,7 +438,7 @@ TEST(Render, DrawTogglesReachEveryInstance) {
 }
 
 // The default element size depends on the geom (plugin README, "Defaults"): 2 cm on boxes and
-// meshes, 5 mm on curved geoms, and with memory on no coarser than its cells. Counted from the
+// meshes, 5 mm on curved geoms, and with memory on no coarser than half its cells. Counted from the
 // drawing (one marker per submerged element; mjv_updateScene needs no GL context), for a buried
 // 4 cm cube and a buried 1 cm sphere, against the same scenes with element_size given.
 int ElementMarkers(const std::string& config, const std::string& geom) {
@@ -482,8 +482,8 @@ TEST(Render, DefaultElementSizeIsCoarseOnFlatGeomsAndFineOnCurvedOnes) {
   EXPECT_GT(ElementMarkers("", ball), ElementMarkers(sized("0.02"), ball));
   const std::string memory = R"(<config key="memory" value="true"/>
       <config key="memory_extent" value="-0.1 0.1 -0.1 0.1"/>)";
-  EXPECT_EQ(ElementMarkers(memory, cube), 96);  // 4 x 4 on each face: 1 cm cells
-  EXPECT_EQ(ElementMarkers(memory, cube), ElementMarkers(memory + sized("0.01"), cube));
+  EXPECT_EQ(ElementMarkers(memory, cube), 384);  // 8 x 8 on each face: half the 1 cm cells
+  EXPECT_EQ(ElementMarkers(memory, cube), ElementMarkers(memory + sized("0.005"), cube));
 }
 
 TEST(Render, DrawKeysAreValidated) {
