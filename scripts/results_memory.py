@@ -154,13 +154,17 @@ def sandbot_memory_section(results):
                                                 else "miss") + " |",
         f"| collapse to ~1 cm/s at high ω and low φ | φ = {p580:.3f}, ω ≥ 16: at most "
         f"{100 * max(abs(v[(p580, w)]) for w in high_w):.1f} cm/s, down to {100 * collapse:.1f} | "
-        + ("match" if collapse < 0.02 else "miss") + " |",
+        + ("match" if max(abs(v[(p580, w)]) for w in high_w if (p580, w) in v) <= 0.02
+           else "partial: it collapses, but drifts at some ω" if collapse < 0.02 else "miss")
+        + " |",
         f"| transition frequency rises with φ | first ω with v < 5 cm/s: {trans_text} | "
         + ("match" if rises and len(known) >= 2 else "partial") + " |",
         f"| sublinear rise with ω while walking | v ∝ ω^a, a = "
         + (f"{min(exps.values()):.2f}–{max(exps.values()):.2f}" if exps else "–")
         + " for the φ that walk at every ω (" + ", ".join(f"{p:.3f}" for p in exps) + ") | "
-        + ("match" if exps and max(exps.values()) < 1 else "miss") + " |",
+        + ("match" if exps and all(0 < a < 1 for a in exps.values())
+           else "partial: not every bed rises" if exps and max(exps.values()) < 1 else "miss")
+        + " |",
         f"| top speed about 30 cm/s | {100 * top:.1f} cm/s (φ = {top_key[0]:.3f}, ω = "
         f"{top_key[1]:g}) | " + ("match" if top < 0.4 else "miss") + " |",
         "",

@@ -133,7 +133,7 @@ def step_section(results):
                     f"{thousands(s_active)} of its {thousands(int(f(swim, 'x')))} elements (mesh "
                     "triangles of its open tubes) submerged and leading every step, at "
                     f"{nice(1e9 * s_added / s_active):g} ns each (rft3d, the costliest law: the "
-                    "force-law table below), against a MuJoCo step of "
+                    "force-law table above), against a MuJoCo step of "
                     f"{us(f(swim, 'without_s_per_step'), 0)} µs for its 8 bodies: the plugin is "
                     "the whole cost. Coarser elements are the lever (docs/accuracy.md, the swimmer "
                     "family).")
