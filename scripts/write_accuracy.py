@@ -468,7 +468,11 @@ def sweeps_section(fams):
         "machine",
         "(2 shared cores, other jobs building) makes the absolute times noisy by tens of percent; "
         "the",
-        "shares and the ordering are the result.",
+        "shares and the ordering are the result. The shadow still runs the plugin's `advance` "
+        "(static",
+        "support's per-body Jacobians for bodies in the grains, a few µs a step for SandBot), so "
+        "the share",
+        "leaves that part out; docs/performance.md compares against the scene without the plugin.",
         "",
         "| family | knob | value | error | wall s / sim s | plugin share |",
         "|---|---|---|---|---|---|",

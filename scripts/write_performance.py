@@ -59,19 +59,22 @@ def step_section(results):
         "per state",
         "the fastest of 7 passes counts (the load of the shared 2-core VM only adds, in spikes), "
         "so the",
-        "ratios are those of one run. \"Without\" is either the robot alone "
-        "(`models/sandbot.xml`: the same",
-        "joints, no bed plane, floor or plugin) or the same scene with passive forces, and with "
-        "them the",
-        "plugin, disabled (`mjDSBL_SPRING | mjDSBL_DAMPER`). Three runs, when this was "
-        "written, agreed",
-        "to ±2% on every ratio.",
+        "ratios are those of one run. \"Without\" is the same scene without the plugin (its",
+        "`<extension>` block and tags removed: the same joints, bed plane and floor), and for "
+        "SandBot also",
+        "the robot alone (`models/sandbot.xml`: no bed plane or floor). (An earlier baseline, the "
+        "scene with",
+        "passive forces disabled, still ran the plugin's `advance`, which hid static support's "
+        "per-body",
+        "Jacobians in the baseline: with it the lifted robot read ×1.03, against ×1.58 without the "
+        "plugin;",
+        "`advance` now skips bodies out of the grains.) Ratios move by a few per cent between runs.",
         "",
         "| measurement | with the plugin | without | ratio | target |",
         "|---|---|---|---|---|",
         f"| SandBot walking (φ 0.6, ω 16 rad/s, defaults: 2 cm elements on its boxes, 1 ms) | "
         f"{us(w_with)} µs "
-        f"/ step | {us(w_off)} µs (plugin disabled); {us(w_alone)} µs (robot alone) | "
+        f"/ step | {us(w_off)} µs (scene without the plugin); {us(w_alone)} µs (robot alone) | "
         f"**×{ratio_off:.1f}**; ×{ratio_alone:.1f} | ≤ ×2: "
         + (f"**missed by {missed:.1f}×**" if ratio_off > 2 else "met") + " |",
     ]
@@ -79,7 +82,7 @@ def step_section(results):
         lines.append(
             "| the swimmer (7 segments, 1 Hz, its defaults: rft3d, 2 cm elements, 0.5 ms; fully "
             f"buried) | {us(f(swim, 'with_s_per_step'))} µs / step | "
-            f"{us(f(swim, 'without_s_per_step'))} µs (plugin disabled) | "
+            f"{us(f(swim, 'without_s_per_step'))} µs (scene without the plugin) | "
             f"**×{f(swim, 'ratio'):.0f}** | none set |")
     labels = {
         "lifted 1 cm": "SandBot lifted, lowest leg point 1 cm above the surface (its chassis' "
@@ -91,7 +94,7 @@ def step_section(results):
         alone = f(r, "with_s_per_step") / f(r, "without_s_per_step")
         culled_off.append(off)
         if i == 0:
-            cell = f"×{off:.3f} (plugin disabled); ×{alone:.2f} (robot alone)"
+            cell = f"×{off:.3f} (scene without the plugin); ×{alone:.2f} (robot alone)"
             target = "within 5%: " + ("met" if off <= 1.05 else "missed") + " (of the same scene)"
         else:
             cell, target = f"×{off:.3f}; ×{alone:.2f}", ""
@@ -279,8 +282,8 @@ VM's load:
 The same session's `terradyn_performance`, three runs alternating the old library
 (`LD_LIBRARY_PATH`) and the new one: SandBot walking 80 → 50 µs per step, ×15.8 → ×9.9 of the
 same scene with the plugin disabled (×17.4 → ×10.9 of the bare robot); lifted 1 cm, ×1.038 and
-×1.041 (unchanged). The next section, generated from `terradyn_performance`'s CSV, still shows
-the numbers from before this change.
+×1.041 (unchanged); against the baseline of the time (passive forces disabled, see the next
+section).
 
 What changed (physics unchanged: results move by rounding only, every test passes unchanged,
 serial and threaded runs stay bit-identical):

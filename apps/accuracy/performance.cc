@@ -1,9 +1,10 @@
 // terradyn_performance: the plugin's cost as ratios measured in one run (docs/performance.md).
 // Every measurement steps the same states twice, interleaved step by step: with the plugin, and
-// on a shadow mjData whose model has passive forces (the plugin with them) disabled.
+// through the same scene without it (its <extension> and tags removed; for SandBot also the robot
+// model alone).
 //   sandbot   SandBot walking (phi 0.6, omega 16 rad/s): step time with the plugin / without
-//   swimmer   the sand-swimmer (7 segments, 1 Hz, its defaults): with / the same scene with the
-//             plugin disabled
+//   swimmer   the sand-swimmer (7 segments, 1 Hz, its defaults): with / the same scene without
+//             the plugin
 //   culling   SandBot lifted so that its lowest leg point is 1 cm above the surface (gravity off,
 //             legs turning): with / without, and with the chassis' bounding sphere reaching the
 //             surface (the case the elements' box test culls)
@@ -39,14 +40,28 @@ std::string Num(double x) {
 
 struct Cost {
   double with = 0, without = 0;  // seconds per step
-  double disabled = 0;           // the same scene with passive forces (the plugin) disabled
+  double disabled = 0;           // the same scene without the plugin
   double active = 0;             // mean active elements per step (where measured)
   long elements = 0;             // the instance's elements (where measured)
   double ratio() const { return with / without; }
 };
 
-// SandBot's walk (its states recorded), replayed with the plugin and through the robot model
-// without bed or plugin (models/sandbot.xml alone: the same joints, so the same states).
+// The scene's MJCF without the plugin: its <extension> block and the bodies' <plugin instance>
+// tags removed (everything else, bed plane and floor included, as it was).
+std::string WithoutPlugin(std::string xml) {
+  const size_t a = xml.find("<extension>"), b = xml.find("</extension>");
+  if (a == std::string::npos || b == std::string::npos) app::Die("performance: no <extension>");
+  xml.erase(a, b + std::string("</extension>").size() - a);
+  const std::string tag = "<plugin instance=\"bed\"/>";
+  for (size_t k = xml.find(tag); k != std::string::npos; k = xml.find(tag))
+    xml.erase(k, tag.size());
+  return xml;
+}
+
+// SandBot's walk (its states recorded), replayed with the plugin, through the same scene without
+// the plugin, and through the robot model alone (models/sandbot.xml: the same joints, no bed
+// plane or floor). Replay sets each recorded state on the model without the plugin, whose state
+// is the same but for the plugin's numbers, which mjSTATE_INTEGRATION keeps last.
 Cost SandbotWalk(double gravity, double clearance, double seconds_hint, long* steps_out) {
   std::string error;
   mjModel* m = sandbot::CompileScene(sandbot::DefaultScene(), {{"phi", "0.6"}}, &error);
@@ -67,8 +82,11 @@ Cost SandbotWalk(double gravity, double clearance, double seconds_hint, long* st
   });
   Cost c;
   Replay(m, bare, states, 7, &c.with, &c.without);
-  mjModel* off = mj_copyModel(nullptr, m);
-  off->opt.disableflags |= mjDSBL_SPRING | mjDSBL_DAMPER;
+  sandbot::SceneSource scene = sandbot::DefaultScene();
+  scene.xml = WithoutPlugin(scene.xml);
+  mjModel* off = sandbot::CompileScene(scene, {}, &error);
+  if (!off) app::Die(error);
+  off->opt.gravity[2] = -gravity;
   double with_again = 0;
   Replay(m, off, states, 7, &with_again, &c.disabled);
   c.disabled *= c.with / with_again;  // on the first replay's scale
@@ -80,9 +98,8 @@ Cost SandbotWalk(double gravity, double clearance, double seconds_hint, long* st
 }
 
 // The swimmer at its defaults (its states recorded over 1 s after 1 s of start-up), replayed with
-// the plugin and with passive forces, and with them the plugin, disabled: the swimmer has no
-// model without the bed (it would fall), and the disabled scene steps the same joints and
-// actuators.
+// the plugin and through the same scene without it (the same joints and actuators; stepped from
+// the recorded states, so that its lack of support does not matter).
 Cost SwimmerRun(long* steps_out) {
   swimmer::SwimmerParams p;
   swimmer::SwimSettings s;
@@ -108,8 +125,8 @@ Cost SwimmerRun(long* steps_out) {
       },
       [&](const mjModel* m) { copy = mj_copyModel(nullptr, m); });
   if (!r.finite || !copy || states.empty()) app::Die("performance: the swimmer's run failed");
-  mjModel* off = mj_copyModel(nullptr, copy);
-  off->opt.disableflags |= mjDSBL_SPRING | mjDSBL_DAMPER;
+  mjModel* off = app::LoadModelFromText(WithoutPlugin(swimmer::SwimmerScene(p)),
+                                        "the swimmer scene without the plugin");
   Cost c;
   Replay(copy, off, states, 7, &c.with, &c.without);
   c.disabled = c.without;
@@ -174,13 +191,13 @@ int Main(int argc, char** argv) {
   FILE* csv = std::fopen((out + "/performance.csv").c_str(), "w");
   if (!csv) app::Die("cannot write " + out + "/performance.csv");
   std::fprintf(csv, "measurement,case,x,with_s_per_step,without_s_per_step,ratio,extra\n");
-  // sandbot rows: extra = seconds per step of the same scene with the plugin disabled.
+  // sandbot rows: extra = seconds per step of the same scene without the plugin.
 
   // SandBot walking and lifted.
   long steps = 0;
   const Cost walk = SandbotWalk(9.81, 0.005, 2.0, &steps);
   std::printf(
-      "sandbot walking:   with %.1f us, bare robot %.1f us, plugin disabled %.1f us per "
+      "sandbot walking:   with %.1f us, bare robot %.1f us, scene without the plugin %.1f us per "
       "step: x%.2f, x%.2f (%ld steps)\n",
       1e6 * walk.with, 1e6 * walk.without, 1e6 * walk.disabled, walk.ratio(),
       walk.with / walk.disabled, steps);
@@ -189,21 +206,21 @@ int Main(int argc, char** argv) {
   const Cost lifted = SandbotWalk(0, 0.01, 2.0, &steps);
   std::printf(
       "sandbot lifted 1 cm (chassis sphere reaches the surface): x%.3f of the bare robot, "
-      "x%.3f of the same scene with the plugin disabled\n",
+      "x%.3f of the same scene without the plugin\n",
       lifted.ratio(), lifted.with / lifted.disabled);
   std::fprintf(csv, "culling,lifted 1 cm,,%.4g,%.4g,%.4f,%.4g\n", lifted.with, lifted.without,
                lifted.ratio(), lifted.disabled);
   const Cost high = SandbotWalk(0, 0.3, 2.0, &steps);
   std::printf(
       "sandbot lifted 30 cm (every bounding sphere above): x%.3f of the bare robot, "
-      "x%.3f of the same scene with the plugin disabled\n",
+      "x%.3f of the same scene without the plugin\n",
       high.ratio(), high.with / high.disabled);
   std::fprintf(csv, "culling,lifted 30 cm,,%.4g,%.4g,%.4f,%.4g\n", high.with, high.without,
                high.ratio(), high.disabled);
 
   const Cost swim = SwimmerRun(&steps);
   std::printf(
-      "swimmer (7 segments, 1 Hz): with %.1f us, plugin disabled %.1f us per step: x%.2f "
+      "swimmer (7 segments, 1 Hz): with %.1f us, without the plugin %.1f us per step: x%.2f "
       "(%ld steps; %ld elements, %.0f active)\n",
       1e6 * swim.with, 1e6 * swim.without, swim.ratio(), steps, swim.elements, swim.active);
   // swimmer row: x = elements, extra = mean active elements per step.

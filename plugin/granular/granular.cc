@@ -469,6 +469,11 @@ void Granular::Advance(const mjModel* m, mjData* d) {
       force += geoms_[i].wrench.force.norm();
       submerged = submerged || geoms_[i].wrench.active_elements > 0;
     }
+    double* state = d->plugin_state + state_adr_ + StaticSupport::kStatePerBody * slot;
+    if (!submerged) {  // out of the grains: the strain is released, no Jacobian needed
+      support_->Advance(state, Eigen::Vector3d::Zero(), 0, 0, m->opt.timestep, false);
+      continue;
+    }
     // Centre-of-mass velocity at the new qvel, and the effective mass the grains push against:
     // a force F on the body's farthest element accelerates it by about F (|J_p M^-1 J_p'| +
     // R^2 |J_r M^-1 J_r'|), J_p, J_r the translational and rotational Jacobians at the centre of
@@ -492,8 +497,7 @@ void Granular::Advance(const mjModel* m, mjData* d) {
     }
     const double inverse_mass = translation + reach_[slot] * reach_[slot] * rotation;
     const double mass = inverse_mass > 0 ? 1 / inverse_mass : 0;
-    support_->Advance(d->plugin_state + state_adr_ + StaticSupport::kStatePerBody * slot, v, force,
-                      mass, m->opt.timestep, submerged, omega, reach_[slot]);
+    support_->Advance(state, v, force, mass, m->opt.timestep, true, omega, reach_[slot]);
   }
 }
 
