@@ -69,7 +69,8 @@ bool LeadingShare(const SurfaceElement& e, const Eigen::Vector3d& u, Eigen::Vect
   // share with n . u > 0 leads. Its mean normal has n . u = hi / 2: turn the normal towards u,
   // from acos(c) off u to acos(hi / 2). The turn's cosine and sine follow from the angle-difference
   // identities and one square root, instead of two acos and a sincos (a fifth of the cost of a
-  // curved body's elements). hi / 2 > 1 gives NaN here as acos did.
+  // curved body's elements). hi / 2 stays below sqrt(3) / 2: normal_u and normal_v are half
+  // the change of a unit normal (at most 1 each) and orthogonal to it, so the root is real.
   *share = hi / (2 * spread);
   const Eigen::Vector3d w = u - c * *normal;
   const double wn = w.norm();  // sin acos(c), since u and the normal are unit vectors

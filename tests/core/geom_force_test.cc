@@ -239,6 +239,28 @@ TEST(GeomForce, DynamicTermActsOnSubmergedAreaOnly) {
   }
 }
 
+// Patches spanning more than a radian (a 1 cm sphere cut at 5 cm: a few elements for the whole
+// sphere) give finite forces in every direction of motion (the leading share's mean normal takes
+// a square root whose argument stays positive only by the bound in LeadingShare).
+TEST(GeomForce, CoarsePatchesOnASmallSphereGiveFiniteForces) {
+  const RftLaw law(GenericRft(0.2e6), kVReg, {});
+  const std::vector<SurfaceElement> elements = Cut(Spec(Shape::kSphere, 0.01, 0, 0), 0.05);
+  double largest_spread = 0;
+  for (const SurfaceElement& e : elements)
+    largest_spread = std::max(largest_spread, e.normal_spread);
+  EXPECT_GT(largest_spread, 1.0) << "the case needs patches wider than a radian";
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  for (int k = 0; k < 2000; ++k) {
+    GeomMotion motion;
+    motion.position = Vector3d(0, 0, -0.02);
+    motion.linear_velocity = Vector3d(uniform(rng), uniform(rng), uniform(rng)) * 0.1;
+    motion.angular_velocity = Vector3d(uniform(rng), uniform(rng), uniform(rng));
+    const Wrench w = GeomForce(elements, motion, 0, law);
+    ASSERT_TRUE(w.force.allFinite() && w.torque.allFinite()) << k;
+  }
+}
+
 // A box moving along one of its axes under rotations that rounding leaves inexact: the faces along
 // the motion (n . v of order 1e-17 |v|) must trail, leaving the front face's elements alone active
 // (before the tolerance, some side faces led at random with their full stress under rft). The
