@@ -229,7 +229,13 @@ def recommended(f):
             c = min(coarse, key=lambda c: c["wall_s_per_sim_s"])
             return (f"{mm(c['element_size'])} mm elements (its flat leg boxes); dt 0.5 ms for "
                     f"{pct(r['relative_error'])}"), c
-        return f"the defaults; dt 0.5 ms for {pct(r['relative_error'])}", d
+        if r["relative_error"] < d["relative_error"]:
+            return f"the defaults; dt 0.5 ms for {pct(r['relative_error'])}", d
+        fine_rows = [o for o in f.candidates if o["timestep"] <= d["timestep"] + 1e-12]
+        worst = max(o["relative_error"] for o in fine_rows)
+        return (f"the defaults (every setting at up to {mm(d['timestep'])} ms is within "
+                f"{pct(nice_up(worst), 1)}; the default's smaller error is partly a cancellation "
+                "of element-size and step errors)"), d
     n = swimmer_numbers(f)
     q = f"0.25 ms for {pct(n['quarter']['relative_error'])}"
     return f"the defaults; {q}", d
