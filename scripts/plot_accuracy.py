@@ -8,6 +8,7 @@ import sys
 import plotting
 
 plt = plotting.pyplot()
+from matplotlib.ticker import NullFormatter  # noqa: E402 (after the Agg back end is chosen)
 
 FAMILIES = ["penetration", "drag", "lift", "sandbot", "swimmer"]
 MARKERS = {"default": "*", "element_size": "o", "timestep": "s", "regularization_speed": "^",
@@ -30,7 +31,8 @@ def main():
         points = []
         for r in rows:
             cost, error = float(r["wall_s_per_sim_s"]), max(float(r["relative_error"]), floor)
-            points.append((cost, error))
+            if r["knob"] != "static_support":  # kept off the front, as in docs/accuracy.md
+                points.append((cost, error))
             ax.loglog(cost, error, MARKERS[r["knob"]], color=COLOURS.get(r["integrator"], "k"),
                       ms=9 if r["knob"] == "default" else 5, alpha=0.85,
                       mec="k" if r["knob"] == "default" else "none")
@@ -38,6 +40,7 @@ def main():
         ax.loglog(*zip(*front), "k--", lw=0.8)
         ax.set_title(family, fontsize=9)
         ax.set_xlabel("wall s per simulated s")
+        ax.xaxis.set_minor_formatter(NullFormatter())  # log axes within a decade: no clutter
         ax.grid(alpha=0.3, which="both")
     axes[0].set_ylabel("relative error")
     handles = [plt.Line2D([], [], ls="", marker=m, color="gray", label=k)
@@ -45,7 +48,8 @@ def main():
     handles += [plt.Line2D([], [], ls="", marker="s", color=c, label=i)
                 for i, c in COLOURS.items()]
     axes[-1].legend(handles=handles, fontsize=7, loc="best")
-    fig.suptitle("Error against cost (dashed: Pareto front; star: plugin defaults)", fontsize=9)
+    fig.suptitle("Error against cost (dashed: Pareto front, static support on; star: plugin "
+                 "defaults)", fontsize=9)
     fig.tight_layout()
     out = args.results / "accuracy.png"
     plotting.save(fig, out, args.docs)
