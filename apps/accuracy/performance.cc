@@ -40,7 +40,7 @@ std::string Num(double x) {
 
 struct Cost {
   double with = 0, without = 0;  // seconds per step
-  double disabled = 0;           // the same scene without the plugin
+  double no_plugin = 0;          // the same scene without the plugin
   double active = 0;             // mean active elements per step (where measured)
   long elements = 0;             // the instance's elements (where measured)
   double ratio() const { return with / without; }
@@ -88,8 +88,8 @@ Cost SandbotWalk(double gravity, double clearance, double seconds_hint, long* st
   if (!off) app::Die(error);
   off->opt.gravity[2] = -gravity;
   double with_again = 0;
-  Replay(m, off, states, 7, &with_again, &c.disabled);
-  c.disabled *= c.with / with_again;  // on the first replay's scale
+  Replay(m, off, states, 7, &with_again, &c.no_plugin);
+  c.no_plugin *= c.with / with_again;  // on the first replay's scale
   mj_deleteModel(off);
   *steps_out = w.steps;
   mj_deleteModel(bare);
@@ -129,7 +129,7 @@ Cost SwimmerRun(long* steps_out) {
                                         "the swimmer scene without the plugin");
   Cost c;
   Replay(copy, off, states, 7, &c.with, &c.without);
-  c.disabled = c.without;
+  c.no_plugin = c.without;
   c.active = active / static_cast<double>(steps);
   c.elements = elements;
   *steps_out = steps;
@@ -199,24 +199,20 @@ int Main(int argc, char** argv) {
   std::printf(
       "sandbot walking:   with %.1f us, bare robot %.1f us, scene without the plugin %.1f us per "
       "step: x%.2f, x%.2f (%ld steps)\n",
-      1e6 * walk.with, 1e6 * walk.without, 1e6 * walk.disabled, walk.ratio(),
-      walk.with / walk.disabled, steps);
+      1e6 * walk.with, 1e6 * walk.without, 1e6 * walk.no_plugin, walk.ratio(),
+      walk.with / walk.no_plugin, steps);
   std::fprintf(csv, "sandbot,walking,,%.4g,%.4g,%.4f,%.4g\n", walk.with, walk.without, walk.ratio(),
-               walk.disabled);
-  const Cost lifted = SandbotWalk(0, 0.01, 2.0, &steps);
-  std::printf(
-      "sandbot lifted 1 cm (chassis sphere reaches the surface): x%.3f of the bare robot, "
-      "x%.3f of the same scene without the plugin\n",
-      lifted.ratio(), lifted.with / lifted.disabled);
-  std::fprintf(csv, "culling,lifted 1 cm,,%.4g,%.4g,%.4f,%.4g\n", lifted.with, lifted.without,
-               lifted.ratio(), lifted.disabled);
-  const Cost high = SandbotWalk(0, 0.3, 2.0, &steps);
-  std::printf(
-      "sandbot lifted 30 cm (every bounding sphere above): x%.3f of the bare robot, "
-      "x%.3f of the same scene without the plugin\n",
-      high.ratio(), high.with / high.disabled);
-  std::fprintf(csv, "culling,lifted 30 cm,,%.4g,%.4g,%.4f,%.4g\n", high.with, high.without,
-               high.ratio(), high.disabled);
+               walk.no_plugin);
+  // Lifted with gravity off, legs turning: 1 cm (the chassis' bounding sphere reaches the
+  // surface) and 30 cm (every bounding sphere above).
+  for (const auto& [clearance, label] :
+       {std::pair{0.01, "lifted 1 cm"}, std::pair{0.3, "lifted 30 cm"}}) {
+    const Cost lifted = SandbotWalk(0, clearance, 2.0, &steps);
+    std::printf("sandbot %s: x%.3f of the bare robot, x%.3f of the same scene without the plugin\n",
+                label, lifted.ratio(), lifted.with / lifted.no_plugin);
+    std::fprintf(csv, "culling,%s,,%.4g,%.4g,%.4f,%.4g\n", label, lifted.with, lifted.without,
+                 lifted.ratio(), lifted.no_plugin);
+  }
 
   const Cost swim = SwimmerRun(&steps);
   std::printf(
