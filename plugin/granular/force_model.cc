@@ -94,6 +94,7 @@ const std::vector<const char*>& CommonKeys() {
                                                 "element_size",
                                                 "regularization_speed",
                                                 "static_support",
+                                                "passivity",
                                                 "yield_displacement"};
   return keys;
 }

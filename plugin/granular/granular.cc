@@ -2,6 +2,7 @@
 
 #include <mujoco/mjplugin.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <sstream>
 #include <utility>
 
+#include "plugin/core/passivity.h"
 #include "plugin/core/static_support.h"
 #include "plugin/granular/config.h"
 #include "plugin/granular/force_model.h"
@@ -203,6 +205,50 @@ double MaxStressPerDepth(const ForceLaw& law) {
   return best;
 }
 
+// The matrix H through which MuJoCo's step turns a force f into a change of velocity,
+// dt H^-1 f: the joint-space inertia M plus dt times the damping the integrator treats
+// implicitly (Euler: joint damping, unless eulerdamp is disabled; implicit and implicitfast: joint
+// damping and the actuators' affine velocity gains, kv of position and velocity servos; RK4:
+// none). Tendon and fluid damping, and implicit's Coriolis derivative, are left out [assumed:
+// small beside the servos' kv in the scenes that have them]. Writes M + dt D into *h (dense,
+// nv x nv) and returns true when D is nonzero; false: H = M (use mj_solveM).
+bool StepMatrix(const mjModel* m, const mjData* d,
+                Eigen::Map<Eigen::Matrix<mjtNum, Eigen::Dynamic, Eigen::Dynamic>>* h) {
+  const int integrator = m->opt.integrator;
+  if (integrator == mjINT_RK4) return false;
+  const double dt = m->opt.timestep;
+  const bool euler = integrator == mjINT_EULER;
+  if (euler && (m->opt.disableflags & mjDSBL_EULERDAMP)) return false;
+  bool damped = false;
+  for (int j = 0; j < m->nv && !damped; ++j) damped = m->dof_damping[j] > 0;
+  const bool actuated = !euler && m->nactuator > 0 && !(m->opt.disableflags & mjDSBL_ACTUATION);
+  if (!damped && !actuated) return false;
+  mj_fullM(m, d, h->data());
+  for (int j = 0; j < m->nv; ++j) (*h)(j, j) += dt * m->dof_damping[j];
+  if (!actuated) return true;
+  for (int i = 0; i < m->nactuator; ++i) {
+    if (m->actuator_outnum[i] != 1) continue;  // multi-output transmissions: left out
+    const int out = m->actuator_outadr[i];
+    double kv = 0;  // -(d force / d velocity)
+    if (m->actuator_biastype[i] == mjBIAS_AFFINE) kv -= m->actuator_biasprm[mjNBIAS * i + 2];
+    if (m->actuator_gaintype[i] == mjGAIN_AFFINE) {
+      const int act = m->actuator_actadr[i];
+      const double input =
+          act >= 0 ? d->act[act + m->actuator_actnum[i] - 1] : d->ctrl[m->actuator_ctrladr[i]];
+      kv -= m->actuator_gainprm[mjNGAIN * i + 2] * input;
+    }
+    if (kv == 0) continue;
+    const int adr = d->moment_rowadr[out], nnz = d->moment_rownnz[out];
+    for (int a = 0; a < nnz; ++a) {
+      for (int b = 0; b < nnz; ++b) {
+        (*h)(d->moment_colind[adr + a], d->moment_colind[adr + b]) +=
+            dt * kv * d->actuator_moment[adr + a] * d->actuator_moment[adr + b];
+      }
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 int Granular::StateSize(const mjModel* m, int instance) {
@@ -239,6 +285,12 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
     r.Fail("static_support", support, "true or false", "not a boolean");
     return fail();
   }
+  const std::string passivity = r.Text("passivity");
+  if (!passivity.empty() && passivity != "true" && passivity != "false") {
+    r.Fail("passivity", passivity, "true or false", "not a boolean");
+    return fail();
+  }
+  g->passivity_ = passivity != "false";
   double yield_displacement;
   if (!r.Number("yield_displacement", kDefaultYieldDisplacement, 0, kInf, true, "a length > 0 in m",
                 &yield_displacement)) {
@@ -346,8 +398,22 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
                   std::to_string(expected) + " (" + std::to_string(nbody) + " tagged bodies)");
     return fail();
   }
-  g->jacobian_.assign(6 * static_cast<size_t>(m->nv), 0);
-  g->solved_.assign(6 * static_cast<size_t>(m->nv), 0);
+  const size_t nv = static_cast<size_t>(m->nv);
+  g->jacobian_.assign(6 * nv, 0);
+  g->solved_.assign(6 * nv, 0);
+  g->body_force_.assign(g->bodies_.size(), Eigen::Vector3d::Zero());
+  g->body_torque_.assign(g->bodies_.size(), Eigen::Vector3d::Zero());
+  g->body_active_.assign(g->bodies_.size(), 0);
+  g->body_free_.assign(g->bodies_.size(), 1);
+  g->body_scale_.assign(g->bodies_.size(), 1);
+  if (g->passivity_) {
+    g->body_qfrc_.assign(g->bodies_.size() * nv, 0);
+    g->predicted_.assign(nv, 0);
+    g->scratch_.assign(nv, 0);
+    g->scratch2_.assign(nv, 0);
+    g->step_matrix_.assign(nv * nv, 0);
+    g->body_response_.assign(g->bodies_.size() * nv, 0);
+  }
   // Reach of each tagged body: the farthest tagged geom's extent from the body's centre of mass.
   for (int body : g->bodies_) {
     double reach = 0;
@@ -511,11 +577,13 @@ void Granular::Compute(const mjModel* m, mjData* d) {
     // The whole body above the surface (the sphere about its centre of mass that holds its
     // tagged geoms, reach_): one comparison for all its geoms, which carry no force.
     if (com.z() - reach_[static_cast<size_t>(geoms_[i].body_slot)] >= h) {
+      body_active_[static_cast<size_t>(geoms_[i].body_slot)] = 0;
       for (; i < geoms_.size() && geoms_[i].body == body; ++i) {
         if (geoms_[i].wrench.active_elements != 0) geoms_[i].wrench = Wrench();
       }
       continue;
     }
+    const size_t slot = static_cast<size_t>(geoms_[i].body_slot);
     Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
     bool any = false;
     for (; i < geoms_.size() && geoms_[i].body == body; ++i) {
@@ -576,7 +644,151 @@ void Granular::Compute(const mjModel* m, mjData* d) {
       force += tg.wrench.force;
       torque += tg.wrench.torque + (motion.position - com).cross(tg.wrench.force);
     }
-    if (any) mj_applyFT(m, d, force.data(), torque.data(), com.data(), body, d->qfrc_passive);
+    body_force_[slot] = force;
+    body_torque_[slot] = torque;
+    body_active_[slot] = any;
+  }
+  ApplyForces(m, d);
+}
+
+void Granular::ApplyForces(const mjModel* m, mjData* d) {
+  bool any = false;
+  for (size_t slot = 0; slot < bodies_.size(); ++slot) {
+    body_scale_[slot] = 1;
+    any = any || body_active_[slot];
+  }
+  if (!any) return;
+  if (passivity_) LimitImpulses(m, d);
+  size_t i = 0;
+  for (size_t slot = 0; slot < bodies_.size(); ++slot) {
+    const double s = body_scale_[slot];
+    if (body_active_[slot] && s > 0) {
+      const int body = bodies_[slot];
+      const Eigen::Vector3d force = s * body_force_[slot], torque = s * body_torque_[slot];
+      mj_applyFT(m, d, force.data(), torque.data(), d->xipos + 3 * body, body, d->qfrc_passive);
+    }
+    // What the apps read and the drawing shows is what was applied.
+    for (; i < geoms_.size() && geoms_[i].body_slot == static_cast<int>(slot); ++i) {
+      if (s == 1 || geoms_[i].wrench.active_elements == 0) continue;
+      geoms_[i].wrench.force *= s;
+      geoms_[i].wrench.torque *= s;
+      for (Eigen::Vector3d& e : geoms_[i].element_forces) e *= s;
+    }
+  }
+}
+
+void Granular::LimitImpulses(const mjModel* m, mjData* d) {
+  const int nv = static_cast<int>(m->nv);
+  const double dt = m->opt.timestep;
+  if (nv == 0 || !(dt > 0)) return;
+  // Bodies whose tree an active equality constraint holds (a weld to a mocap body, a connect)
+  // are driven by a force the rule cannot see (the constraint solver runs after the passive
+  // forces): they keep the law's force whole.
+  for (size_t slot = 0; slot < bodies_.size(); ++slot) body_free_[slot] = 1;
+  for (int e = 0; e < m->neq; ++e) {
+    if (!d->eq_active[e]) continue;
+    int b1 = -1, b2 = -1;
+    const int o1 = m->eq_obj1id[e], o2 = m->eq_obj2id[e];
+    switch (m->eq_type[e]) {
+      case mjEQ_CONNECT:
+      case mjEQ_WELD:
+        if (m->eq_objtype[e] == mjOBJ_SITE) {
+          b1 = o1 >= 0 ? m->site_bodyid[o1] : -1;
+          b2 = o2 >= 0 ? m->site_bodyid[o2] : -1;
+        } else {
+          b1 = o1, b2 = o2;
+        }
+        break;
+      case mjEQ_JOINT:
+        b1 = o1 >= 0 ? m->jnt_bodyid[o1] : -1;
+        b2 = o2 >= 0 ? m->jnt_bodyid[o2] : -1;
+        break;
+      default:  // tendons, flexes: which trees they hold is not tracked; all are exempt
+        for (size_t slot = 0; slot < bodies_.size(); ++slot) body_free_[slot] = 0;
+        continue;
+    }
+    const int t1 = b1 >= 0 ? m->body_treeid[b1] : -1, t2 = b2 >= 0 ? m->body_treeid[b2] : -1;
+    for (size_t slot = 0; slot < bodies_.size(); ++slot) {
+      const int t = m->body_treeid[bodies_[slot]];
+      if (t >= 0 && (t == t1 || t == t2)) body_free_[slot] = 0;
+    }
+  }
+  // The matrix through which the step turns a force into a change of velocity (H, below), and the
+  // velocity the step would reach without the granular force: every force known before the
+  // constraint solver, as mj_fwdVelocity and mj_fwdActuation are about to compute them.
+  using MatrixMap = Eigen::Map<Eigen::Matrix<mjtNum, Eigen::Dynamic, Eigen::Dynamic>>;
+  using VectorMap = Eigen::Map<Eigen::Matrix<mjtNum, Eigen::Dynamic, 1>>;
+  MatrixMap h(step_matrix_.data(), nv, nv);
+  const bool implicit = StepMatrix(m, d, &h);
+  Eigen::LLT<Eigen::Ref<Eigen::Matrix<mjtNum, Eigen::Dynamic, Eigen::Dynamic>>> llt(h);
+  const bool factored = implicit && llt.info() == Eigen::Success;
+  const auto solve = [&](mjtNum* x, const mjtNum* y) {
+    if (factored) {
+      mju_copy(x, y, nv);
+      VectorMap v(x, nv);
+      llt.solveInPlace(v);
+    } else {
+      mj_solveM(m, d, x, y, 1);
+    }
+  };
+  // Each active body's generalized force Q_b = J_b' W_b, and its response H^-1 Q_b.
+  const size_t n = static_cast<size_t>(nv);
+  int limited = 0;
+  for (size_t slot = 0; slot < bodies_.size(); ++slot) {
+    if (!body_active_[slot]) continue;
+    mjtNum* q = body_qfrc_.data() + slot * n;
+    mju_zero(q, nv);
+    mj_applyFT(m, d, body_force_[slot].data(), body_torque_[slot].data(),
+               d->xipos + 3 * bodies_[slot], bodies_[slot], q);
+    if (body_free_[slot]) {
+      solve(body_response_.data() + slot * n, q);
+      ++limited;
+    }
+  }
+  if (limited == 0) return;
+  // The predicted velocity q*' = q' + dt H^-1 f, with the exempt bodies' forces in f (applied
+  // whole).
+  mjtNum* force = scratch2_.data();
+  mj_rne(m, d, 0, scratch_.data());
+  const bool actuated = m->nactuator > 0;
+  if (actuated) mj_fwdActuation(m, d);
+  for (int j = 0; j < nv; ++j) {
+    force[j] = d->qfrc_passive[j] - scratch_[j] + (actuated ? d->qfrc_actuator[j] : 0);
+  }
+  for (size_t slot = 0; slot < bodies_.size(); ++slot) {
+    if (body_active_[slot] && !body_free_[slot]) mju_addTo(force, body_qfrc_.data() + slot * n, nv);
+  }
+  solve(predicted_.data(), force);
+  for (int j = 0; j < nv; ++j) predicted_[j] = d->qvel[j] + dt * predicted_[j];
+  // One share per kinematic tree (a mechanism: its bodies push on shared joints, and trees share
+  // none): the tree's granular force Q = sum Q_b, power q*' . Q, rate Q' H^-1 Q. (A share per body
+  // against its own motion stopped the legs of a robot at rest from balancing each other.)
+  for (size_t slot = 0; slot < bodies_.size(); ++slot) {
+    if (!body_active_[slot] || !body_free_[slot]) continue;
+    const int tree = m->body_treeid[bodies_[slot]];
+    bool first = true;
+    for (size_t other = 0; other < slot; ++other) {
+      first = first &&
+              !(body_active_[other] && body_free_[other] && m->body_treeid[bodies_[other]] == tree);
+    }
+    if (!first) continue;  // the tree's share is set
+    mjtNum* q = scratch_.data();
+    mju_zero(q, nv);
+    mjtNum* y = force;  // no longer needed
+    mju_zero(y, nv);
+    for (size_t other = slot; other < bodies_.size(); ++other) {
+      if (!body_active_[other] || !body_free_[other] || m->body_treeid[bodies_[other]] != tree) {
+        continue;
+      }
+      mju_addTo(q, body_qfrc_.data() + other * n, nv);
+      mju_addTo(y, body_response_.data() + other * n, nv);
+    }
+    const double share = StopScale(mju_dot(predicted_.data(), q, nv), mju_dot(y, q, nv), dt);
+    for (size_t other = slot; other < bodies_.size(); ++other) {
+      if (body_active_[other] && body_free_[other] && m->body_treeid[bodies_[other]] == tree) {
+        body_scale_[other] = share;
+      }
+    }
   }
 }
 

@@ -91,6 +91,8 @@ class Granular {
   // Estimated largest stable time step (s; README, "Time step") and the body that sets it
   // (infinity and -1 when no body has mass and area).
   double stable_timestep() const { return stable_timestep_; }
+  // Whether the passivity rule limits each step's granular impulse (key `passivity`).
+  bool passivity() const { return passivity_; }
   int stable_body() const { return stable_body_; }
   const DrawConfig& draw() const { return draw_; }
   // Medium memory and dilatancy (null when off), and where their state starts in plugin_state.
@@ -105,6 +107,12 @@ class Granular {
   Granular() = default;
   // Advance's part for the memory's deposits and the shear bands' loading.
   void AdvanceMemory(const mjModel* m, mjData* d);
+  // Compute's last part: adds each tagged body's wrench (body_force_, body_torque_ at its centre
+  // of mass, where body_active_) to qfrc_passive, limited by the passivity rule when it is on.
+  void ApplyForces(const mjModel* m, mjData* d);
+  // The passivity rule (plugin/core/passivity.h): the share of each active body's wrench the
+  // step may apply, into body_scale_.
+  void LimitImpulses(const mjModel* m, mjData* d);
 
   std::string name_;
   std::string model_;
@@ -119,6 +127,17 @@ class Granular {
   int state_adr_ = 0;                       // static support's state in plugin_state
   int band_adr_ = 0, memory_adr_ = 0;       // the shear bands' and the memory's
   std::vector<mjtNum> jacobian_, solved_;   // 6 x nv each, for Advance
+  // Per tagged body, filled by Compute: the wrench at the centre of mass (N, N m, world frame),
+  // whether any element carried force, and the share of it applied (passivity).
+  std::vector<Eigen::Vector3d> body_force_, body_torque_;
+  std::vector<char> body_active_, body_free_;
+  std::vector<double> body_scale_;
+  // The passivity rule's work space: per tagged body its generalized force Q_b and response
+  // H^-1 Q_b (nv each), the
+  // predicted velocity without the granular force, and two nv scratch vectors.
+  std::vector<mjtNum> body_qfrc_, body_response_, predicted_, scratch_, scratch2_;
+  std::vector<mjtNum> step_matrix_;  // nv x nv: M plus the integrator's implicit damping
+  bool passivity_ = true;
   bool warned_nonfinite_ = false;
   DrawConfig draw_;
   long long dropped_geoms_ = 0;

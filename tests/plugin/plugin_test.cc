@@ -17,8 +17,11 @@ namespace {
 // Li 2013 rows (see plugin/core/medium.cc): closely packed poppy seeds.
 constexpr double kAlphaP = 0.464e6, kAlphaD = 0.0535e6;
 
+// These tests read the law's force at set states (mj_forward): the passivity rule, which limits a
+// step's impulse to what stops the motion the step predicts (plugin/core/passivity.h), is off, so
+// that they see the law itself; tests/stability/passivity_test.cc covers the rule.
 const std::string kConfig = R"(<config key="medium" value="poppy_seeds_close"/>
-    <config key="surface" value="bed"/>)";
+    <config key="surface" value="bed"/><config key="passivity" value="false"/>)";
 
 // Horizontal plate 4 cm x 6 cm, 4 mm thick, on a vertical slide joint, centre at the origin.
 const std::string kPlate = R"(

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -12,6 +13,8 @@ namespace {
 
 constexpr double kAlphaP = 0.254e6;  // poppy_seeds_loose (Li 2013 row)
 constexpr double kArea = 0.05 * 0.05;
+// The plugin's default yield_displacement (kDefaultYieldDisplacement, plugin/granular/granular.h).
+constexpr double kDefaultYield = 1e-4;
 
 // A free horizontal plate (slide joint) whose bottom face starts at `depth`, at rest.
 std::string PlateScene(
@@ -60,7 +63,12 @@ TEST(StaticSupport, PlateAtTheYieldDepthStaysThereWithoutCreep) {
   for (double mass : {0.3, 1.0, 5.0}) {
     const double equilibrium = mass * 9.81 / (kAlphaP * kArea);
     const Settled r = Settle(PlateScene(mass, equilibrium), equilibrium, 15);
-    EXPECT_NEAR(r.final_depth, equilibrium, 0.05 * equilibrium) << "mass " << mass;
+    // Released at rest, the plate sinks while the grains' strain builds up over a few yield
+    // displacements (0.24 mm for 0.3 kg, 5.1% of its equilibrium depth) and then stays there:
+    // with the passivity rule it no longer springs back 0.07 mm by releasing the strain's elastic
+    // energy, which is what brought it within 5% before.
+    const double sinkage = std::max(0.05 * equilibrium, 3 * kDefaultYield);
+    EXPECT_NEAR(r.final_depth, equilibrium, sinkage) << "mass " << mass;
     EXPECT_LT(std::abs(r.creep), 1e-4) << "mass " << mass << ": creep (m/s) over 10 s";
     EXPECT_LT(r.max_speed_late, 1e-4) << "mass " << mass << ": jitter";
   }

@@ -21,6 +21,7 @@ m = mujoco.MjModel.from_xml_path(sys.argv[2])
 d = mujoco.MjData(m)
 d.qpos[0] = -0.065  # the plate's bottom face 6 cm deep
 d.qvel[0] = -0.01   # moving down
+d.ctrl[0] = -0.01   # driven down by the servo (with ctrl 0 it would stop the plate in a step)
 mujoco.mj_forward(m, d)
 with mujoco.Renderer(m, height=240, width=320) as renderer:
     renderer.update_scene(d)

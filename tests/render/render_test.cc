@@ -65,6 +65,7 @@ void LoadPlate(const render::RenderOptions& toggles, double depth, Loaded* l) {
   // The plate's body sits at z = 0.0065 with its slide joint at 0; half-thickness 1.5 mm.
   l->d->qpos[0] = -depth - 0.005;
   l->d->qvel[0] = -0.01;
+  l->d->ctrl[0] = -0.01;  // the servo drives it down at that speed (at rest, it would stop it)
   mj_forward(l->m, l->d);
 }
 

@@ -88,9 +88,12 @@ enum class Rig {
   kHeld,
 };
 
-// The scene with static support as given and the lowering rig.
-mjModel* Compile(bool static_support, Rig rig, Robot* robot) {
-  const app::Config config = {{"static_support", static_support ? "true" : "false"}};
+// The scene with static support as given and the lowering rig; with `probe`, for reading the law
+// at set states, without the passivity rule (which limits a step's impulse to what stops the
+// predicted motion).
+mjModel* Compile(bool static_support, Rig rig, Robot* robot, bool probe = false) {
+  app::Config config = {{"static_support", static_support ? "true" : "false"}};
+  if (probe) config.emplace_back("passivity", "false");
   SceneSource scene = DefaultScene();
   std::string error;
   if (rig != Rig::kNone) {
@@ -156,7 +159,7 @@ struct Balance {
 // 0..70 mm, neither turning nor drifting (held so).
 Balance ComputeBalance() {
   Robot robot;
-  mjModel* m = Compile(false, Rig::kNone, &robot);
+  mjModel* m = Compile(false, Rig::kNone, &robot, /*probe=*/true);
   if (!m) return {};
   mjData* d = mj_makeData(m);
   const double above_lowest = TouchDownHeight(m, robot);

@@ -7,3 +7,11 @@ target_include_directories(stability_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(stability_test terradyn)
 gtest_discover_tests(stability_test TEST_PREFIX stability.
   PROPERTIES ENVIRONMENT "TERRADYN_PLUGIN=$<TARGET_FILE:terradyn>")
+
+# Passivity (issue #13): the cases that put energy into bodies before the passivity rule.
+add_executable(passivity_test passivity_test.cc ${PROJECT_SOURCE_DIR}/tests/plugin/test_util.cc)
+target_link_libraries(passivity_test PRIVATE terradyn::mujoco GTest::gtest_main)
+target_include_directories(passivity_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(passivity_test terradyn)
+gtest_discover_tests(passivity_test TEST_PREFIX passivity.
+  PROPERTIES ENVIRONMENT "TERRADYN_PLUGIN=$<TARGET_FILE:terradyn>")

@@ -13,78 +13,17 @@
 #include <vector>
 
 #include "tests/plugin/test_util.h"
+#include "tests/stability/simulate.h"
 
 namespace terradyn::testing {
 namespace {
 
-constexpr double kG = 9.81;
 // Media (plugin/core/medium.cc): Mojave sand zeta = 2.02 N/cm^3 (Agarwal et al., J. Terramech.
 // 85:1 (2019)); Mars simulant zeta = 3.05 N/cm^3 (same paper), set through the alpha_p / zeta keys.
 constexpr double kSand = 2.02e6, kMars = 3.05e6;
 // Closely packed poppy seeds (Li 2013 row): alpha_p, alpha_d; bulk density 638 kg/m^3 (Agarwal
 // et al., Sci. Adv. 2021), the medium's default for the dynamic term.
 constexpr double kPoppyAlphaP = 0.464e6, kPoppyAlphaD = 0.0535e6, kPoppyDensity = 638;
-
-const char* const kIntegrators[] = {"Euler", "implicitfast", "RK4"};
-
-std::string Option(double timestep, const std::string& integrator) {
-  return "<option timestep=\"" + std::to_string(timestep) + "\" integrator=\"" + integrator +
-         "\"><flag energy=\"enable\"/></option>";
-}
-
-struct Trace {
-  bool finite = true;
-  double energy0 = 0;   // mechanical energy (kinetic + gravitational) at the start
-  double max_rise = 0;  // largest E(t) - E0 over the run
-  double min_q = 0;     // smallest value of qpos[watch] (a slide joint's or a free body's z)
-  double max_q = 0;     // largest value of qpos[watch]
-  std::vector<double> qpos, qvel;  // at the end
-};
-
-bool AllFinite(const mjtNum* x, long n) {
-  for (long i = 0; i < n; ++i) {
-    if (!std::isfinite(x[i])) return false;
-  }
-  return true;
-}
-
-// Steps `seconds` from the state that `init` sets (qpos0, zero velocity by default). The energy is
-// MuJoCo's (flag energy) of the state after each step (mj_forward recomputes it: with RK4 the
-// step's own value belongs to its last stage).
-template <typename Init>
-Trace Simulate(const std::string& xml, double seconds, Init init, int watch = 0) {
-  Trace r;
-  std::string error;
-  mjModel* m = LoadXml(xml, &error);
-  EXPECT_NE(m, nullptr) << error;
-  if (!m) return r;
-  mjData* d = mj_makeData(m);
-  init(m, d);
-  mj_forward(m, d);
-  r.energy0 = d->energy[0] + d->energy[1];
-  r.min_q = r.max_q = d->qpos[watch];
-  const int steps = static_cast<int>(std::lround(seconds / m->opt.timestep));
-  for (int i = 0; i < steps && r.finite; ++i) {
-    mj_step(m, d);
-    mj_forward(m, d);
-    r.finite = AllFinite(d->qpos, m->nq) && AllFinite(d->qvel, m->nv) &&
-               AllFinite(d->qacc, m->nv) && AllFinite(d->qfrc_passive, m->nv);
-    r.max_rise = std::max(r.max_rise, d->energy[0] + d->energy[1] - r.energy0);
-    r.min_q = std::min(r.min_q, d->qpos[watch]);
-    r.max_q = std::max(r.max_q, d->qpos[watch]);
-  }
-  r.qpos.assign(d->qpos, d->qpos + m->nq);
-  r.qvel.assign(d->qvel, d->qvel + m->nv);
-  mj_deleteData(d);
-  mj_deleteModel(m);
-  return r;
-}
-
-std::string Num(double x) {
-  char s[64];
-  std::snprintf(s, sizeof(s), "%.10g", x);
-  return s;
-}
 
 // A horizontal square plate (side `side`, 2 mm thick) of `mass` on a vertical slide joint; qpos[0]
 // is the height of its bottom face (the joint sits at the bottom face).
@@ -294,9 +233,12 @@ std::string FreeBody(const std::string& geom) {
   return "<body><plugin instance=\"bed\"/><freejoint/>" + geom + "</body>";
 }
 
+// For probes of the law at set states (Force): the passivity rule, which limits a step's impulse to
+// what stops the predicted motion, is off.
 std::string PoppyConfig(const std::string& model, double element_size) {
   return "<config key=\"medium\" value=\"poppy_seeds_close\"/><config key=\"surface\" "
-         "value=\"bed\"/><config key=\"model\" value=\"" +
+         "value=\"bed\"/><config key=\"passivity\" value=\"false\"/><config key=\"model\" "
+         "value=\"" +
          model + "\"/><config key=\"element_size\" value=\"" + Num(element_size) + "\"/>";
 }
 

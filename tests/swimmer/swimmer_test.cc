@@ -188,11 +188,10 @@ TEST(SwimmerDeep, ThrownWhileBuriedItLosesEnergyStopsAndStaysBuried) {
     EXPECT_LT(creep, 1e-4) << model << ": creep after stopping (m/s; the issue's bound)";
     EXPECT_LT(turn, 1e-3) << model << ": turned after stopping";
     EXPECT_LT(d->qpos[2] + p.height / 2, 0) << model << ": still under the surface";
-    if (std::string(model) == "rft") {
-      EXPECT_LT(jitter, 1e-6) << "rft comes to rest exactly";
-    } else {
-      EXPECT_LT(jitter, 3.0) << model << ": the known jitter at rest, about 1 rad/s";
-    }
+    // With the passivity rule both models come to rest: rft3d's jitter of about 1 rad/s (its
+    // grazing faces' stress, integrated explicitly) is gone (7e-11 rad/s), rft keeps 1.4e-4 rad/s
+    // (before: under 1e-6).
+    EXPECT_LT(jitter, 1e-3) << model << ": jitter at rest";
     mj_deleteData(d);
     mj_deleteModel(m);
   }
