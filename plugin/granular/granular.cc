@@ -189,17 +189,22 @@ int CountTaggedBodies(const mjModel* m, int instance) {
   return static_cast<int>(bodies.size());
 }
 
-// The largest stress per depth (N/m^3) the law gives a face moving along its normal, over the 26
-// directions to the faces, edges and corners of a cube: the grains' stiffness per area.
+// The largest stress per depth (N/m^3) the law gives, over faces and directions of motion among
+// the 26 directions to the faces, edges and corners of a cube (every leading pair: oblique motion
+// brings in the intruder's friction): the grains' stiffness per area.
 double MaxStressPerDepth(const ForceLaw& law) {
-  double best = 0;
+  std::vector<Eigen::Vector3d> directions;
   for (int x = -1; x <= 1; ++x) {
     for (int y = -1; y <= 1; ++y) {
       for (int z = -1; z <= 1; ++z) {
-        if (x == 0 && y == 0 && z == 0) continue;
-        const Eigen::Vector3d n = Eigen::Vector3d(x, y, z).normalized();
-        best = std::max(best, law.QuasiStatic(n, n, 1.0, 0).norm());
+        if (x != 0 || y != 0 || z != 0) directions.push_back(Eigen::Vector3d(x, y, z).normalized());
       }
+    }
+  }
+  double best = 0;
+  for (const Eigen::Vector3d& n : directions) {
+    for (const Eigen::Vector3d& u : directions) {
+      if (n.dot(u) > 1e-9) best = std::max(best, law.QuasiStatic(n, u, 1.0, 0).norm());
     }
   }
   return best;
@@ -427,33 +432,51 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
   }
   // Stable time step (README, "Time step"): per tagged body, the grains resist penetration like a
   // stiffness k = alpha_max S / 2 (S / 2, half the tagged area, bounds the area a convex body
-  // presents to any direction). Explicit integration of a linear spring is stable below
-  // 2 / omega, omega = sqrt(k / m); on the grains' one-way (plastic) spring the energy already
-  // grows from about 1 / omega for a load starting at rest (measured, docs/accuracy.md), so the
-  // estimate is omega dt <= 1 (static support's bound too). m: the smaller of the body's mass and
-  // its mean translational effective mass at qpos0 (body_invweight0; 0 while the model compiles,
-  // when no estimate is made).
+  // presents to any direction; alpha_max the largest stress per depth over directions of motion
+  // and faces, the intruder's friction included). Explicit integration of a linear spring is
+  // stable below 2 / omega, omega = sqrt(k / m); on the grains' one-way (plastic) spring the
+  // energy already grows from about 1 / omega for a load starting at rest (measured,
+  // docs/accuracy.md), so the estimate is omega dt <= 1 (static support's bound too). m: the
+  // effective mass at the body's farthest element at qpos0, 1 / (w_t + R^2 w_r) with w_t, w_r the
+  // translational and rotational inverse weights (body_invweight0: the whole mechanism's inertia,
+  // so a massless link welded to a body takes that body's, and a hinge through the centre of mass
+  // its rotational inertia; 0 while the model compiles, when no estimate is made). The dynamic
+  // term adds a damping 2 lambda rho |v| S / 2, resolved while |v| < m / (lambda rho S dt).
   const double alpha_max = MaxStressPerDepth(*g->law_);
-  for (int body : g->bodies_) {
+  const DynamicTerm dynamic = g->law_->dynamic();
+  for (size_t slot = 0; slot < g->bodies_.size(); ++slot) {
+    const int body = g->bodies_[slot];
     double area = 0;
     for (const TaggedGeom& tg : g->geoms_) {
       if (tg.body != body) continue;
       for (const SurfaceElement& e : tg.elements) area += e.area;
     }
-    const double inverse = m->body_invweight0[2 * body];
-    const double mass = inverse > 0 ? std::min(m->body_mass[body], 1 / inverse) : 0;
+    const double reach = g->reach_[slot];
+    const double inverse =
+        m->body_invweight0[2 * body] + reach * reach * m->body_invweight0[2 * body + 1];
+    // body_invweight0 is a mean over three directions: along a slide joint's axis the inverse
+    // weight is three times it, so a body's own mass, when it has one, bounds the estimate too.
+    const double effective = inverse > 0 ? 1 / inverse : 0;
+    const double mass =
+        m->body_mass[body] > 0 ? std::min(m->body_mass[body], effective) : effective;
     if (!(mass > 0) || !(area > 0) || !(alpha_max > 0)) continue;
     const double step = std::sqrt(mass / (alpha_max * area / 2));
     if (step < g->stable_timestep_) {
       g->stable_timestep_ = step;
       g->stable_body_ = body;
+      g->stable_speed_ = dynamic.lambda > 0
+                             ? mass / (dynamic.lambda * dynamic.density * area * m->opt.timestep)
+                             : kInf;
     }
   }
-  if (m->opt.timestep > g->stable_timestep_) {
+  // With the passivity rule a coarser step cannot gain energy: the rule then limits the granular
+  // impulse to what stops the motion (README, "Time step"), and no warning is needed.
+  if (!g->passivity_ && m->opt.timestep > g->stable_timestep_) {
     mju_warning(
         "%s instance '%s': timestep %g s exceeds the stable step estimate %g s (body '%s': "
-        "sqrt(m / k), the grains' stiffness k = alpha_max S / 2); explicit integration of the "
-        "granular force may overshoot and gain energy: use a timestep below %g s",
+        "sqrt(m / k), m its effective mass, the grains' stiffness k = alpha_max S / 2); explicit "
+        "integration of the granular force may overshoot and gain energy: use a timestep below "
+        "%g s, or passivity=\"true\"",
         kGranularPluginName, g->name_.c_str(), m->opt.timestep, g->stable_timestep_,
         Name(m, mjOBJ_BODY, g->stable_body_).c_str(), g->stable_timestep_);
   }

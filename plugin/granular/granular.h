@@ -91,6 +91,9 @@ class Granular {
   // Estimated largest stable time step (s; README, "Time step") and the body that sets it
   // (infinity and -1 when no body has mass and area).
   double stable_timestep() const { return stable_timestep_; }
+  // With the dynamic term, the speed (m/s) below which the body that sets the estimate has its
+  // damping resolved by the step (infinity without the term).
+  double stable_speed() const { return stable_speed_; }
   // Whether the passivity rule limits each step's granular impulse (key `passivity`).
   bool passivity() const { return passivity_; }
   int stable_body() const { return stable_body_; }
@@ -144,6 +147,7 @@ class Granular {
   bool warned_full_ = false;
   double stable_timestep_ = std::numeric_limits<double>::infinity();
   int stable_body_ = -1;
+  double stable_speed_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace terradyn

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "tests/plugin/test_util.h"
@@ -405,16 +406,21 @@ class WarningCollector {
 };
 
 TEST(TimeStep, LoadWarnsWhenTheStepExceedsTheEstimate) {
-  // 10 g, 2 cm plate in Mars simulant (alpha_p 3.05 N/cm^3): k = alpha_p S / 2 with S the plate's
+  // 10 g, 2 cm plate in Mars simulant (alpha_p 3.05 N/cm^3; friction 0, so that no oblique motion
+  // is stiffer than a face pushed down): k = alpha_p S / 2 with S the plate's
   // area (two faces and the rim: 2 (4e-4) + 4 (0.02)(0.002)) gives sqrt(m / k) = 2.6 ms.
   const double area = 2 * 0.02 * 0.02 + 4 * 0.02 * 0.002, k = kMars * area / 2;
   const double estimate = std::sqrt(0.01 / k);
   for (double timestep : {0.5 * estimate, 1.5 * estimate}) {
     WarningCollector warnings;
     std::string error;
-    mjModel* m = LoadXml(Scene(Medium("yield", kMars), Plate(0.02, 0.01),
-                               "<option timestep=\"" + Num(timestep) + "\"/>"),
-                         &error);
+    // Without the passivity rule (with it, a coarser step is safe and nothing is warned: below).
+    mjModel* m =
+        LoadXml(Scene(Medium("yield", kMars) +
+                          "<config key=\"passivity\" value=\"false\"/><config key=\"friction\" "
+                          "value=\"0\"/>",
+                      Plate(0.02, 0.01), "<option timestep=\"" + Num(timestep) + "\"/>"),
+                &error);
     ASSERT_NE(m, nullptr) << error;
     mjData* d = mj_makeData(m);
     const std::vector<std::string>& seen = WarningCollector::messages();
@@ -436,6 +442,75 @@ TEST(TimeStep, LoadWarnsWhenTheStepExceedsTheEstimate) {
     mj_deleteData(d);
     mj_deleteModel(m);
   }
+}
+
+// The estimate sees every body that feels the grains (issue #13): a massless foot welded to a
+// 10 g body takes that body's mass, a plate on a hinge through its centre its rotational inertia,
+// and friction enters the stiffness. Each is read from the warning (passivity off); with the rule
+// on (the default) the same steps load without one.
+TEST(TimeStep, EstimateCoversWeldedMasslessLinksHingesAndFriction) {
+  struct Case {
+    std::string label, config, bodies, body;
+    double mass;  // effective mass at the farthest element, kg
+    double area;  // tagged area, m^2
+  };
+  const std::string foot =
+      "<body name=\"carrier\" pos=\"0 0 0.1\"><freejoint/><geom type=\"sphere\" size=\"0.005\" "
+      "mass=\"0.01\"/><body name=\"foot\" pos=\"0 0 -0.01\"><plugin instance=\"bed\"/><geom "
+      "type=\"box\" size=\"0.03 0.03 0.002\" mass=\"0\"/></body></body>";
+  const std::string hinge =
+      "<body name=\"paddle\" pos=\"0 0 -0.1\"><plugin instance=\"bed\"/><joint type=\"hinge\" "
+      "axis=\"0 1 0\"/><geom type=\"box\" size=\"0.04 0.02 0.001\" mass=\"0.005\"/></body>";
+  const double foot_area = 2 * 0.06 * 0.06 + 4 * 0.06 * 0.004;
+  const double paddle_area = 2 * 0.08 * 0.04 + 2 * 0.08 * 0.002 + 2 * 0.04 * 0.002;
+  for (const char* friction : {"0.3", "5"}) {
+    const std::string config = Medium("yield", kMars) +
+                               "<config key=\"passivity\" value=\"false\"/><config "
+                               "key=\"friction\" value=\"" +
+                               friction + "\"/>";
+    for (const auto& [label, bodies, body] :
+         {std::tuple{"welded massless foot", foot, "foot"},
+          std::tuple{"hinge through the centre", hinge, "paddle"}}) {
+      WarningCollector warnings;
+      std::string error;
+      mjModel* m = LoadXml(Scene(config, bodies, "<option timestep=\"0.01\"/>"), &error);
+      ASSERT_NE(m, nullptr) << error;
+      mjData* d = mj_makeData(m);
+      const std::vector<std::string>& seen = WarningCollector::messages();
+      ASSERT_FALSE(seen.empty()) << label << ": no warning at 10 ms";
+      EXPECT_NE(seen[0].find(std::string("body '") + body + "'"), std::string::npos) << seen[0];
+      const size_t at = seen[0].find("estimate ");
+      ASSERT_NE(at, std::string::npos) << seen[0];
+      const double estimate = std::stod(seen[0].substr(at + 9));
+      // The effective mass at the farthest element, from MuJoCo's inverse weights.
+      const int b = mj_name2id(m, mjOBJ_BODY, body);
+      double reach = 0;
+      for (int g = m->body_geomadr[b]; g < m->body_geomadr[b] + m->body_geomnum[b]; ++g) {
+        reach = std::max(reach, mju_norm3(m->geom_pos + 3 * g) + m->geom_rbound[g]);
+      }
+      const double mass =
+          1 / (m->body_invweight0[2 * b] + reach * reach * m->body_invweight0[2 * b + 1]);
+      const double area = std::string(body) == "foot" ? foot_area : paddle_area;
+      EXPECT_GT(mass, 0) << label;
+      // alpha_max >= alpha_p: the estimate is at most sqrt(m / (alpha_p S / 2)), and friction
+      // (which adds to the stress of oblique motion) makes it shorter.
+      EXPECT_LE(estimate, std::sqrt(mass / (kMars * area / 2)) * (1 + 1e-3)) << label;
+      EXPECT_GT(estimate, 0.2 * std::sqrt(mass / (kMars * area / 2))) << label;
+      std::printf("%s, friction %s: estimate %.3g ms (effective mass %.3g g)\n", label, friction,
+                  1e3 * estimate, 1e3 * mass);
+      mj_deleteData(d);
+      mj_deleteModel(m);
+    }
+  }
+  // With the passivity rule on (the default), the same 10 ms step loads without a warning.
+  WarningCollector warnings;
+  std::string error;
+  mjModel* m = LoadXml(Scene(Medium("yield", kMars), foot, "<option timestep=\"0.01\"/>"), &error);
+  ASSERT_NE(m, nullptr) << error;
+  mjData* d = mj_makeData(m);
+  EXPECT_TRUE(WarningCollector::messages().empty()) << WarningCollector::messages().front();
+  mj_deleteData(d);
+  mj_deleteModel(m);
 }
 
 }  // namespace
