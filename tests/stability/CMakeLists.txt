@@ -15,3 +15,11 @@ target_include_directories(passivity_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(passivity_test terradyn)
 gtest_discover_tests(passivity_test TEST_PREFIX passivity.
   PROPERTIES ENVIRONMENT "TERRADYN_PLUGIN=$<TARGET_FILE:terradyn>")
+
+# Property tests of passivity: seeded random undriven systems (TERRADYN_PROPERTY_CASES).
+add_executable(property_test property_test.cc ${PROJECT_SOURCE_DIR}/tests/plugin/test_util.cc)
+target_link_libraries(property_test PRIVATE terradyn::mujoco GTest::gtest_main)
+target_include_directories(property_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(property_test terradyn)
+gtest_discover_tests(property_test TEST_PREFIX property.
+  PROPERTIES ENVIRONMENT "TERRADYN_PLUGIN=$<TARGET_FILE:terradyn>")

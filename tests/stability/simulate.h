@@ -33,6 +33,7 @@ struct Trace {
   double max_step_rise = 0;  // largest rise of E from one step to the next
   double min_q = 0;          // smallest value of qpos[watch] (a slide joint's or a free body's z)
   double max_q = 0;          // largest value of qpos[watch]
+  double q0 = 0;             // qpos[watch] at the start
   std::vector<double> qpos, qvel;  // at the end
 };
 
@@ -57,7 +58,7 @@ Trace Simulate(const std::string& xml, double seconds, Init init, int watch = 0)
   init(m, d);
   mj_forward(m, d);
   r.energy0 = d->energy[0] + d->energy[1];
-  r.min_q = r.max_q = d->qpos[watch];
+  r.min_q = r.max_q = r.q0 = d->qpos[watch];
   double last = r.energy0;
   const int steps = static_cast<int>(std::lround(seconds / m->opt.timestep));
   for (int i = 0; i < steps && r.finite; ++i) {
