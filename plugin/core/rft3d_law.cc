@@ -52,7 +52,7 @@ double Rft3dScale(double critical_density, double internal_friction) {
 
 Eigen::Vector3d Rft3dGenericAlpha(const Eigen::Vector3d& n, const Eigen::Vector3d& u) {
   // r: the horizontal direction of u (of n when u is vertical; x when both are). |u_h| is also
-  // cos gamma below, and |n_h| is sin a: each square root is taken once, with one reciprocal.
+  // cos gamma below.
   const double cg = std::sqrt(u.x() * u.x() + u.y() * u.y());
   const double nh = std::sqrt(n.x() * n.x() + n.y() * n.y());
   double rx = 1, ry = 0;
@@ -66,25 +66,22 @@ Eigen::Vector3d Rft3dGenericAlpha(const Eigen::Vector3d& n, const Eigen::Vector3
   const Eigen::Vector3d r(rx, ry, 0), theta(-ry, rx, 0), z = Eigen::Vector3d::UnitZ();  // z x r
   // The paper's angles enter only through their sines and cosines, which follow from the vectors
   // without trigonometric calls: with a = acos(n_z), cos a = n_z and sin a = |n_h|; beta is -a,
-  // pi - a, a or -pi + a by the signs of n.r and n.z; gamma is the angle of u below the horizontal
-  // (r is u's horizontal direction, or u is vertical); psi the angle of n_h from r towards theta.
+  // pi - a, a or -pi + a by the signs of n.r and n.z, so cos b = |n_z| and sin b = -+|n_h| with
+  // the sign of -(n.r) s, s = +1 for n.z >= 0 and -1 below; gamma is the angle of u below the
+  // horizontal (r is u's horizontal direction, or u is vertical). psi is the angle of n's
+  // horizontal direction n0 from r towards theta in (-pi/2, pi/2], psi = atan(n0.theta / n0.r)
+  // (the paper's, physics reference section 5), so cos psi = |n.r| / |n_h| and sin psi =
+  // sign(n.r) n.theta / |n_h|: then sin b cos psi = -s n.r and sin b sin psi = -s n.theta for every
+  // sign of n.r (and in the limit n.r = 0), and f1 (sin b cos psi, sin b sin psi, -cos b) = -s f1 n
+  // acts along the face's own normal (a full-circle psi would describe the mirror-image plate
+  // where n.r < 0).
   const double nr = n.x() * rx + n.y() * ry, nt = n.y() * rx - n.x() * ry;
   const double nz = std::abs(n.z()) > kRft3dVerticalTolerance ? n.z() : 0.0;
-  double cb, sb;
-  if (nr >= 0) {
-    cb = nz >= 0 ? nz : -nz;
-    sb = nz >= 0 ? -nh : nh;
-  } else {
-    cb = nz >= 0 ? nz : -nz;
-    sb = nz >= 0 ? nh : -nh;
-  }
+  const double s = nz >= 0 ? 1.0 : -1.0;
+  const double cb = s * nz;                       // cos beta = |n_z|
+  const double sb_cp = -s * nr, sb_sp = -s * nt;  // sin beta cos psi, sin beta sin psi
   const double sg = -u.z();
-  double cp = 1, sp = 0;
-  if (nh > 1e-12) {
-    const double inv = 1 / nh;
-    cp = nr * inv, sp = nt * inv;
-  }
-  const double x1 = sg, x2 = cb, x3 = cp * cg * sb + sg * cb;
+  const double x1 = sg, x2 = cb, x3 = sb_cp * cg + sg * cb;
   const double T[20] = {1,
                         x1,
                         x2,
@@ -111,7 +108,7 @@ Eigen::Vector3d Rft3dGenericAlpha(const Eigen::Vector3d& n, const Eigen::Vector3
     f2 += T[i] * kC2[i];
     f3 += T[i] * kC3[i];
   }
-  const double ar = f1 * sb * cp + f2 * cg, at = f1 * sb * sp, az = -f1 * cb - f2 * sg - f3;
+  const double ar = f1 * sb_cp + f2 * cg, at = f1 * sb_sp, az = -f1 * cb - f2 * sg - f3;
   return ar * r + at * theta + az * z;
 }
 

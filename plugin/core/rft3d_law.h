@@ -3,9 +3,10 @@
 //
 // Local frame: z up, r the horizontal direction of the velocity (of the normal when the velocity is
 // vertical), theta = z x r. Angles: beta from n.r and n.z (the paper's four cases), gamma =
-// acos(v.r) (negative moving up), psi the angle of the normal's horizontal part from r towards
-// theta. With x1 = sin g, x2 = cos b, x3 = cos psi cos g sin b + sin g cos b, three 20-term cubic
-// polynomials f1, f2, f3 give the generic stress per depth
+// acos(v.r) (negative moving up), psi the angle of the normal's horizontal part n0 from r towards
+// theta in (-pi/2, pi/2], atan(n0.theta / n0.r) (not the full circle). With x1 = sin g, x2 = cos b,
+// x3 = cos psi cos g sin b + sin g cos b, three 20-term cubic polynomials f1, f2, f3 give the
+// generic stress per depth
 //   alpha_r = f1 sin b cos psi + f2 cos g,  alpha_theta = f1 sin b sin psi,
 //   alpha_z = -f1 cos b - f2 sin g - f3,
 // which is split into its normal and tangential parts and capped by the intruder's surface

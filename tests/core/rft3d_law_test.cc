@@ -527,6 +527,74 @@ TEST(RftModels, CylinderLiftsAndCurvedUpHalfCylinderSinks) {
   EXPECT_GT(half_rft.lift, 0);
 }
 
+// The published twist angle psi lies in (-pi/2, pi/2] (physics reference, section 5): with beta
+// taking the sign of n.r, f1 (sin b cos psi, sin b sin psi, -cos b) is then along the face's own
+// normal, and x3 = -(n . u) times the sign of n.z. A full-circle psi (terradyn before issue #14)
+// described the mirror-image plate when n.r < 0, so the stress jumped where n.r changes sign.
+TEST(Rft3dGenericAlpha, ContinuousWhereTheNormalCrossesTheVerticalPlaneOfMotion) {
+  std::mt19937 rng(14);
+  std::normal_distribution<double> gauss;
+  double worst = 0;
+  for (int i = 0; i < 2000; ++i) {
+    // u with a horizontal part along x (r = x), n with n.r = +-1e-9: the two sides of n.r = 0.
+    const Vector3d u = Vector3d(std::abs(gauss(rng)), 0, gauss(rng)).normalized();
+    const double nt = gauss(rng), nz = gauss(rng);
+    const Vector3d a = Rft3dGenericAlpha(Vector3d(1e-9, nt, nz).normalized(), u);
+    const Vector3d b = Rft3dGenericAlpha(Vector3d(-1e-9, nt, nz).normalized(), u);
+    worst = std::max(worst, (a - b).norm() / std::max(a.norm(), b.norm()));
+  }
+  std::printf("largest relative jump of alpha across n.r = 0: %.3g\n", worst);
+  EXPECT_LT(worst, 1e-5);  // 1.8 with a full-circle psi
+}
+
+// Issue #14's symptom: a 2 x 2 cm plate tilted 30 deg, 6 cm deep, moving at 0.1 m/s, 1 deg to
+// either side of straight down. The two motions differ by 2 deg, so the forces should differ by
+// a few per mille; with the full-circle psi they differed by about 20% (the plate's face has n.r
+// of the opposite sign on the two sides).
+TEST(Rft3dLawGeomForce, TiltedPlateForceIsContinuousAcrossStraightDown) {
+  const Rft3dLaw law(1e6, 0.27, kVReg, {});
+  ShapeSpec spec;
+  spec.shape = Shape::kBox;
+  spec.size = Vector3d(0.01, 0.01, 0.0015);
+  const std::vector<SurfaceElement> elements = Elements(spec, kDefaultElementSize);
+  GeomMotion m;
+  m.rotation = Eigen::AngleAxisd(30 * kDeg, Vector3d::UnitY()).toRotationMatrix();
+  m.position = Vector3d(0, 0, -0.06);
+  Vector3d f[2];
+  for (int side = 0; side < 2; ++side) {
+    const double tilt = (side == 0 ? 1 : -1) * kDeg;
+    m.linear_velocity = 0.1 * Vector3d(std::sin(tilt), 0, -std::cos(tilt));
+    f[side] = GeomForce(elements, m, 0, law).force;
+  }
+  std::printf(
+      "tilted plate, 1 deg to either side of straight down: (%.3f, %.3f, %.3f) N, "
+      "(%.3f, %.3f, %.3f) N\n",
+      f[0].x(), f[0].y(), f[0].z(), f[1].x(), f[1].y(), f[1].z());
+  EXPECT_LT((f[0] - f[1]).norm(), 0.01 * f[0].norm());
+}
+
+// Issue #14's second symptom: a sphere moving along (1, 1, -1) is symmetric under x <-> y, so
+// |F_x| = |F_y| up to the discretization, which is symmetric under that swap only on average; the
+// full-circle psi gave 3.5% at every element size.
+TEST(Rft3dLawGeomForce, SphereMovingDiagonallyFeelsEqualFxAndFy) {
+  const Rft3dLaw law(1e6, 0.27, kVReg, {});
+  ShapeSpec spec;
+  spec.shape = Shape::kSphere;
+  spec.size = Vector3d(0.02, 0, 0);
+  GeomMotion m;
+  m.position = Vector3d(0, 0, -0.05);
+  m.linear_velocity = Vector3d(1, 1, -1).normalized() * 0.1;
+  for (const double size : {0.005, 0.0025}) {
+    const Vector3d f = GeomForce(Elements(spec, size), m, 0, law).force;
+    const double asym = std::abs(std::abs(f.x()) - std::abs(f.y())) / std::abs(f.x());
+    std::printf(
+        "sphere along (1, 1, -1), elements %.4f m: F (%.4f, %.4f, %.4f) N, |Fx|/|Fy| - 1 "
+        "= %.2e\n",
+        size, f.x(), f.y(), f.z(), asym);
+    EXPECT_LT(asym, 0.005) << "element size " << size;
+  }
+}
+
 // ------------------------------------------------------------------------------------------------
 // Seed paper Fig. 4B: stress on a plate element vs its tangent angle a (0 along the motion) during
 // horizontal drag, on the leading face. Tangent (cos a, 0, sin a), leading normal
