@@ -62,6 +62,11 @@ bool LeadingShare(const SurfaceElement& e, const Eigen::Vector3d& u, Eigen::Vect
   if (c <= -e.normal_spread) return false;  // trailing all over
   if (c >= e.normal_spread) return true;    // leading all over
   const double spread = std::abs(u.dot(e.normal_u)) + std::abs(u.dot(e.normal_v));
+  // A patch whose normal turns by less than kLeadingTolerance relative to the motion is flat for
+  // the leading test (a cylinder's side wall moving along its axis: c and spread are both of order
+  // 1e-17, set by rounding, and hi / (2 spread) below would be any share in [0, 1]): the flat
+  // rule, n . u > kLeadingTolerance, decides it whole.
+  if (spread <= kLeadingTolerance) return c > kLeadingTolerance;
   const double hi = c + spread;  // largest n . u over the patch
   if (!(hi > 0)) return false;
   if (c - spread >= 0) return true;

@@ -72,7 +72,10 @@ inline constexpr double kLeadingTolerance = 1e-6;
 // that the boundary n . v = 0 crosses leads with the share *share of its area, evaluated at the
 // mean normal of that share (written to *normal, which holds the element's normal on entry):
 // without this, a patch would switch on or off whole as a curved body turns, an O(element size)
-// error and a jump in force. Flat elements keep the sharp rule (their normal is exact).
+// error and a jump in force. Flat elements keep the sharp rule (their normal is exact), and so do
+// patches whose n . u varies by at most kLeadingTolerance over them (spread <= the tolerance):
+// such a patch leads whole when n . u > kLeadingTolerance and trails otherwise, so that rounding
+// cannot switch on a share of it.
 bool LeadingShare(const SurfaceElement& e, const Eigen::Vector3d& direction,
                   Eigen::Vector3d* normal, double* share);
 

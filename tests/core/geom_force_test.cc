@@ -287,6 +287,55 @@ TEST(GeomForce, FacesAlongTheMotionTrailDespiteRounding) {
   }
 }
 
+// The same for curved patches (issue #14): a horizontal cylinder dragged along its own axis. Its
+// side wall's patches have n . u and spread (how far n . u varies over a patch) both of order
+// 1e-17, set by rounding; before, LeadingShare's share hi / (2 spread) took any value in [0, 1]
+// from them (Fy -16.99 N turned +90 deg, -20.27 N turned -90 deg, against -5.8 N for the
+// leading end cap alone). The side wall must trail, whichever way the cylinder is turned and with
+// the motion perturbed by 1e-12.
+TEST(GeomForce, CurvedPatchesAlongTheMotionTrailDespiteRounding) {
+  const RftLaw law(GenericRft(1e6), kVReg, {});
+  const std::vector<SurfaceElement> elements =
+      Cut(Spec(Shape::kCylinder, 0.01, 0.03), kDefaultElementSize);
+  std::vector<SurfaceElement> caps;
+  for (const SurfaceElement& e : elements) {
+    if (e.normal_spread == 0) caps.push_back(e);
+  }
+  ASSERT_FALSE(caps.empty());
+  ASSERT_LT(caps.size(), elements.size());
+  std::mt19937 rng(15);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  double reference = 0;
+  for (const double turn : {kPi / 2, -kPi / 2}) {
+    GeomMotion motion;
+    motion.rotation = Eigen::AngleAxisd(turn, Vector3d::UnitX()).toRotationMatrix();
+    motion.position = Vector3d(0, 0, -0.05);
+    const Vector3d axis = motion.rotation * Vector3d::UnitZ();  // world y, up to rounding
+    motion.linear_velocity = 0.1 * (turn > 0 ? -axis : axis);   // along world +y
+    const Wrench cap_only = GeomForce(caps, motion, 0, law);
+    const Wrench w = GeomForce(elements, motion, 0, law);
+    std::printf(
+        "cylinder dragged along its axis, turned %+.0f deg: Fy %.4f N (leading cap alone "
+        "%.4f N)\n",
+        turn * 180 / kPi, w.force.y(), cap_only.force.y());
+    ASSERT_LT(cap_only.force.y(), 0);
+    if (reference == 0) reference = cap_only.force.y();
+    EXPECT_NEAR(w.force.y(), reference, 1e-9 * std::abs(reference)) << "turn " << turn;
+    EXPECT_LT((w.force - cap_only.force).norm(), 1e-9 * std::abs(reference)) << "turn " << turn;
+    for (int k = 0; k < 50; ++k) {
+      GeomMotion p = motion;
+      p.linear_velocity += 1e-12 * 0.1 * Vector3d(uniform(rng), uniform(rng), uniform(rng));
+      p.rotation =
+          Eigen::AngleAxisd(1e-12 * uniform(rng),
+                            Vector3d(uniform(rng), uniform(rng), uniform(rng)).normalized())
+              .toRotationMatrix() *
+          motion.rotation;
+      const Wrench wp = GeomForce(elements, p, 0, law);
+      EXPECT_LT((wp.force - w.force).norm(), 1e-9 * w.force.norm()) << "turn " << turn << " " << k;
+    }
+  }
+}
+
 // --- Plates: the analytic laws of section 2 ----------------------------------------------------
 
 // F_p = alpha_p A z for a horizontal plate pushed straight down, z the depth of its bottom face.
