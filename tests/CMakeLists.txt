@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_subdirectory(core)
+add_subdirectory(reference)
 add_subdirectory(plugin)
 if(TERRADYN_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
