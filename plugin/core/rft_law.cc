@@ -85,10 +85,11 @@ RftLaw::RftLaw(const RftCoefficients& coefficients, double regularization_speed,
   alpha_s_ = k.c01 + k.c11 + k.cm11;
 }
 
-// The element's vertical plane, spanned by z and e, the horizontal direction of the normal (of the
-// velocity when the normal is vertical; any when both are); side = z x e. With
-// u = ur e + us side + uz z, the in-plane part of u is u_p = ur e + uz z, of length wp, and
-// ws = |us|. cos g = |u_r| / |u_p| and sin g = -u_z / |u_p| (gamma > 0 moving down); ner = n . e.
+// The element's vertical plane, spanned by z and e, the horizontal direction of the normal (of
+// the velocity when the normal is vertical within kRftHorizontalTolerance; any when both are);
+// side = z x e. With u = ur e + us side + uz z, the in-plane part of u is u_p = ur e + uz z, of
+// length wp, and ws = |us|. cos g = |u_r| / |u_p| and sin g = -u_z / |u_p| (gamma > 0 moving
+// down); ner = n . e.
 struct RftLaw::Plane {
   double ex, ey, ur, us, wp, ws, cosg, sing, ner;
 };
@@ -99,7 +100,7 @@ struct RftLaw::Plane {
 inline RftLaw::Plane RftLaw::PlaneOf(double nx, double ny, double ux, double uy, double uz) {
   Plane p;
   const double nh2 = nx * nx + ny * ny;
-  if (nh2 > 1e-24) {  // |n_h| > 1e-12
+  if (nh2 > kRftHorizontalTolerance * kRftHorizontalTolerance) {
     // The hot path: with U = u . n_h = |n_h| ur and Q = U^2 + uz^2 |n_h|^2 = (|n_h| wp)^2, the
     // two square roots (and then the two reciprocals) are independent of each other.
     const double h = std::sqrt(nh2);

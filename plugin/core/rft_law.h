@@ -27,6 +27,15 @@
 
 namespace terradyn {
 
+// Treers' split needs the vertical plane through the normal's horizontal direction, which a
+// horizontal face lacks: as the normal turns to the vertical, the traction of a face moving
+// obliquely depends on the azimuth of its (vanishing) tilt, by up to 25% (a plate moving 45 deg
+// down). A face meant to be horizontal but tilted by rounding (single-precision mesh vertices:
+// ~1e-7; rounded rotations: ~1e-16) would take a plane at random. Normals whose horizontal part
+// is at most this count as vertical: the plane is the plane of motion, so the face gets Li 2013
+// [assumed: the same bound as the leading test's, geom_force.h, and rft3d's vertical tolerance].
+inline constexpr double kRftHorizontalTolerance = 1e-6;
+
 // alpha_x, alpha_z of Li 2013 (same unit as the coefficients) at attack angle beta and velocity
 // angle gamma (radians).
 struct Alpha2d {

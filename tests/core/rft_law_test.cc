@@ -186,6 +186,36 @@ TEST(RftLaw, InPlaneMotionIsLi2013) {
   EXPECT_GT(checked, 3000);
 }
 
+// Treers' split takes the vertical plane through the normal's horizontal direction, which a
+// horizontal face does not have: its traction depends on the azimuth of its normal's tilt in the
+// limit. A face meant to be horizontal but tilted by rounding (a single-precision mesh: ~1e-7; a
+// rounded rotation: ~1e-16) must not get a plane from that tilt's azimuth: within
+// kRftHorizontalTolerance it takes the plane of motion, as an exactly horizontal face does. Before,
+// a plate moving 45 deg down with its normal tilted 1e-11 along y got Fx 25% above the untilted
+// plate's.
+TEST(RftLaw, HorizontalFaceDoesNotDependOnTheRoundingOfItsNormal) {
+  const RftLaw law(GenericRft(1e6), kVReg, {});
+  for (const Vector3d& u : {Vector3d(1, 0, -1).normalized(), Vector3d(0.3, -0.8, 0.5).normalized(),
+                            Vector3d(-0.2, 0.1, -1).normalized()}) {
+    for (const double side : {-1.0, 1.0}) {
+      const Vector3d n0(0, 0, side);
+      if (!(n0.dot(u) > 0)) continue;
+      const Vector3d exact = law.QuasiStatic(n0, u, 0.05, 0);
+      for (const double tilt : {1e-16, 1e-11, 1e-9, 1e-7, 9e-7}) {
+        for (int a = 0; a < 8; ++a) {
+          const Vector3d n =
+              Vector3d(tilt * std::cos(a * kPi / 4), tilt * std::sin(a * kPi / 4), side)
+                  .normalized();
+          const Vector3d t = law.QuasiStatic(n, u, 0.05, 0);
+          EXPECT_LT((t - exact).norm(), 1e-5 * exact.norm())
+              << "u " << u.transpose() << " tilt " << tilt << " azimuth " << 45 * a << ": "
+              << t.transpose() << " vs " << exact.transpose();
+        }
+      }
+    }
+  }
+}
+
 TEST(RftLaw, BelowTheRegularizationSpeedScalesWithTanh) {
   const RftLaw law(GenericRft(1e5), kVReg, {});
   const Vector3d n = Vector3d(0.2, -0.1, -1).normalized();

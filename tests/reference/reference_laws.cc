@@ -75,7 +75,9 @@ Vector3d LiTreersTraction(const LiParams& p, const Vector3d& n, const Vector3d& 
   if (!(n.dot(u) > 0)) return Vector3d::Zero();
   const Vector3d z = Vector3d::UnitZ();
   Vector3d e = Vector3d::UnitX();
-  if (std::hypot(n.x(), n.y()) > kNoHorizontal) {
+  // The plugin's horizontal tolerance (plugin/core/rft_law.h): a normal whose horizontal part is
+  // at most 1e-6 counts as vertical, and its plane is the plane of motion.
+  if (std::hypot(n.x(), n.y()) > 1e-6) {
     e = HorizontalDirection(n);
   } else if (std::hypot(u.x(), u.y()) > kNoHorizontal) {
     e = HorizontalDirection(u);

@@ -10,7 +10,8 @@
 //   - rft3d: dry grains carry no tension (normal stress clamped to compression), a tangential
 //     remainder along the motion projected out, normals within 1e-6 of the horizontal taken as
 //     horizontal;
-//   - rft: Treers' rounded sigmoids divided by their value at 1.
+//   - rft: Treers' rounded sigmoids divided by their value at 1; normals within 1e-6 of the
+//     vertical taken as vertical (their plane is the plane of motion).
 // Units: SI, N/m^3 for stress per depth. z is up. All vectors are in the world frame.
 
 #ifndef TERRADYN_TESTS_REFERENCE_REFERENCE_LAWS_H_
