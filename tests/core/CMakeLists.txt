@@ -17,3 +17,9 @@ add_executable(core_rft_test
 target_link_libraries(core_rft_test PRIVATE terradyn_core GTest::gtest_main)
 target_include_directories(core_rft_test PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(core_rft_test TEST_PREFIX core.)
+
+# Property tests of every law on elements and whole geoms (symmetry, continuity, rounding).
+add_executable(core_property_test law_checks.cc law_properties_test.cc)
+target_link_libraries(core_property_test PRIVATE terradyn_core GTest::gtest_main)
+target_include_directories(core_property_test PRIVATE ${PROJECT_SOURCE_DIR})
+gtest_discover_tests(core_property_test TEST_PREFIX core.)

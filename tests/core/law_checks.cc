@@ -66,4 +66,13 @@ void CheckDynamicTerm(const ForceLaw& off, const ForceLaw& zero, const ForceLaw&
   EXPECT_EQ(on.Traction({0, 0, 1}, {0, 0, -3}, 0.04), Vector3d::Zero());
 }
 
+GeomMotion RotatedScene(const GeomMotion& motion, const Eigen::Matrix3d& q) {
+  GeomMotion m = motion;
+  m.rotation = q * motion.rotation;
+  m.position = q * motion.position;
+  m.linear_velocity = q * motion.linear_velocity;
+  m.angular_velocity = q * motion.angular_velocity;
+  return m;
+}
+
 }  // namespace terradyn

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "plugin/core/force_law.h"
+#include "plugin/core/geom_force.h"
 
 namespace terradyn {
 
@@ -29,6 +30,9 @@ ResistiveReport CheckResistive(const ForceLaw& law, double speed,
 // 5 m/s, 4 cm deep, `on` (lambda 1.1, rho 638) adds exactly -n 1.1 638 (n.v)^2 to `off` (no term),
 // `zero` (lambda 0) equals `off`, and a trailing element feels nothing. Fails the calling test.
 void CheckDynamicTerm(const ForceLaw& off, const ForceLaw& zero, const ForceLaw& on);
+
+// The scene turned by the rotation q about the world origin (pose, position and both velocities).
+GeomMotion RotatedScene(const GeomMotion& motion, const Eigen::Matrix3d& q);
 
 }  // namespace terradyn
 

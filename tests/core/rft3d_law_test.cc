@@ -290,11 +290,7 @@ TEST(RftModels, InvariantUnderRotationAboutVertical) {
         ASSERT_GT(w.force.norm(), 0) << what;
         for (int k = 0; k < 6; ++k) {
           const Matrix3d q = Yaw(angle(rng));
-          GeomMotion mq = m;
-          mq.rotation = q * m.rotation;
-          mq.position = q * m.position;
-          mq.linear_velocity = q * m.linear_velocity;
-          mq.angular_velocity = q * m.angular_velocity;
+          const GeomMotion mq = RotatedScene(m, q);
           const Wrench wq = GeomForce(elements, mq, 0, *laws[l]);
           EXPECT_NEAR(wq.force.norm(), w.force.norm(), 1e-9 * w.force.norm()) << what;
           EXPECT_LT((wq.force - q * w.force).norm(), 1e-9 * w.force.norm()) << what;
