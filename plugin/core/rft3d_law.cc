@@ -11,7 +11,8 @@ constexpr double kGravity = 9.81;  // m/s^2
 
 // Coefficients of f1, f2, f3 (Agarwal, Goldman & Kamrin 2023), as two independent public codes
 // give them [code]. One other public code has c2[16] = 0.18519 and c3[15] = -0.20770; with those a
-// plate pulled upward is pushed up (energy injected), so they are not used.
+// plate pulled upward is pushed up (alpha_z = +0.101 instead of -0.080; energy injected), so they
+// are not used (tests/reference: ReferenceRft3d.TheOtherTranscriptionPushesAPlatePulledUpUpward).
 constexpr double kC1[20] = {0.00212,  -0.02320, -0.20890, -0.43083, -0.00259, 0.48872, -0.00415,
                             0.07204,  -0.02750, -0.08772, 0.01992,  -0.45961, 0.40799, -0.10107,
                             -0.06576, 0.05664,  -0.09269, 0.01892,  0.01033,  0.15120};
