@@ -11,7 +11,11 @@ MediumMemory::MediumMemory(const MemoryParams& params)
       ny_(static_cast<int>(CellsAlong(params.y_min, params.y_max, params.cell))) {}
 
 long long MediumMemory::CellsAlong(double lo, double hi, double cell) {
-  return std::max(1LL, static_cast<long long>(std::ceil((hi - lo) / cell - 1e-9)));
+  const double n = std::ceil((hi - lo) / cell - 1e-9);
+  // Saturated (NaN included) before the cast, which is undefined beyond long long, and so that
+  // the product of two counts cannot overflow; callers refuse grids this large.
+  if (!(n < static_cast<double>(kMaxCellsAlong))) return kMaxCellsAlong;
+  return std::max(1LL, static_cast<long long>(n));
 }
 
 void MediumMemory::Reset(double* state) const {

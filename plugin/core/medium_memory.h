@@ -66,7 +66,8 @@ class MediumMemory {
   long long StateSize() const { return kStatePerCell * cells(); }
   const MemoryParams& params() const { return p_; }
 
-  // Cells of a grid over [lo, hi] with this cell size (at least 1).
+  // Cells of a grid over [lo, hi] with this cell size (at least 1, at most kMaxCellsAlong).
+  static constexpr long long kMaxCellsAlong = std::numeric_limits<int>::max();
   static long long CellsAlong(double lo, double hi, double cell);
 
   // Fresh bed: every cell undisturbed.

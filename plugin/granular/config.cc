@@ -28,6 +28,12 @@ bool ParseNumber(const std::string& text, double* out) {
   return true;
 }
 
+std::string FormatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 std::vector<std::string> SplitNames(const std::string& text) {
   std::vector<std::string> names;
   std::istringstream in(text);
@@ -47,8 +53,8 @@ std::string ConfigReader::Text(const char* key) const {
   return v ? Trim(v) : "";
 }
 
-bool ConfigReader::Number(const char* key, double fallback, double lo, double hi, bool open_lo,
-                          const char* accepted, double* out) {
+bool ConfigReader::Number(const char* key, double fallback, const Range& range,
+                          const std::string& accepted, double* out) {
   const std::string text = Text(key);
   if (text.empty()) {
     *out = fallback;
@@ -56,7 +62,7 @@ bool ConfigReader::Number(const char* key, double fallback, double lo, double hi
   }
   double v;
   if (!ParseNumber(text, &v)) return Fail(key, text, accepted, "not a number");
-  if (v < lo || v > hi || (open_lo && v == lo)) return Fail(key, text, accepted, "out of range");
+  if (!range.Contains(v)) return Fail(key, text, accepted, "out of range");
   *out = v;
   return true;
 }

@@ -14,8 +14,25 @@ namespace terradyn {
 // Parses a whole string (surrounding blanks allowed) as a finite number.
 bool ParseNumber(const std::string& text, double* out);
 
+// A number as a message shows it (%g-like: 1e+10, 0.001).
+std::string FormatNumber(double v);
+
 // Splits on blanks.
 std::vector<std::string> SplitNames(const std::string& text);
+
+// Positions the keys accept (surface, memory_extent; m) and the largest tagged geom's bounding
+// radius lie within +-kMaxCoordinate: far beyond any scene (1000 km), and with the other keys'
+// bounds it keeps every depth, area, stress and force finite (README, "Config keys").
+inline constexpr double kMaxCoordinate = 1e6;
+
+// The accepted values of a number: lo <= v <= hi, with strict ends where open.
+struct Range {
+  double lo, hi;
+  bool open_lo = false, open_hi = false;
+  bool Contains(double v) const {
+    return (open_lo ? v > lo : v >= lo) && (open_hi ? v < hi : v <= hi);
+  }
+};
 
 class ConfigReader {
  public:
@@ -27,10 +44,10 @@ class ConfigReader {
   std::string Text(const char* key) const;
   bool Has(const char* key) const { return !Text(key).empty(); }
 
-  // A number from `key`, or `fallback` when unset. Fails unless lo <= value <= hi (strict bounds
-  // when open_lo / open_hi). `accepted` describes the range for the message.
-  bool Number(const char* key, double fallback, double lo, double hi, bool open_lo,
-              const char* accepted, double* out);
+  // A number from `key`, or `fallback` when unset. Fails unless `range` contains it. `accepted`
+  // describes the range for the message.
+  bool Number(const char* key, double fallback, const Range& range, const std::string& accepted,
+              double* out);
 
   // Records a failure about `key`; returns false for convenient `return Fail(...)`.
   bool Fail(const char* key, const std::string& value, const std::string& accepted,

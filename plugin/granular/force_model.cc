@@ -1,8 +1,5 @@
 #include "plugin/granular/force_model.h"
 
-#include <limits>
-#include <sstream>
-
 #include "plugin/core/medium.h"
 #include "plugin/core/rft3d_law.h"
 #include "plugin/core/rft_law.h"
@@ -10,8 +7,6 @@
 
 namespace terradyn {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Model {
   const char* name;
@@ -33,13 +28,29 @@ std::string Join(const std::vector<const char*>& items) {
   return s;
 }
 
-std::string Format(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+// Upper bounds of the model keys. With them, and positions and geoms within kMaxCoordinate,
+// every stress and force stays finite (README, "Config keys"; tests/plugin/bad_input_test.cc,
+// BadInputBounds).
+// Stress per depth (alpha_p, alpha_d, alpha_up, zeta): 5000 times the stiffest preset's
+// (sand_generic, alpha_p = 2.02e6 N/m^3), i.e. a bearing resistance of 6e5 rho g for grains of
+// 1600 kg/m^3, beyond any dry granular medium.
+constexpr double kMaxStressPerDepth = 1e10;  // N/m^3
+// Intruder-grain friction: internal_friction's bound too (mu = 2, 63 degrees); measured values are
+// 0.1-0.6.
+constexpr double kMaxFriction = 2;
+// Densities (density, critical_density): above the densest solid (osmium, 22.6e3 kg/m^3).
+constexpr double kMaxDensity = 3e4;  // kg/m^3
+// The dynamic term's lambda: 100 times Agarwal 2021's lambda = 1.
+constexpr double kMaxDynamicLambda = 100;
 
-const char* kStress = "a stress per depth > 0 in N/m^3 (1 N/cm^3 = 1e6 N/m^3)";
+std::string StressAccepted() {
+  return "a stress per depth > 0 and <= " + FormatNumber(kMaxStressPerDepth) +
+         " in N/m^3 (1 N/cm^3 = 1e6 N/m^3)";
+}
+std::string FrictionAccepted() {
+  return "a friction coefficient >= 0 and <= " + FormatNumber(kMaxFriction);
+}
+std::string DensityAccepted() { return "> 0 and <= " + FormatNumber(kMaxDensity) + " in kg/m^3"; }
 
 bool ReadMedium(ConfigReader* r, const MediumPreset** preset, double* phi) {
   const std::string medium = r->Text("medium");
@@ -49,11 +60,11 @@ bool ReadMedium(ConfigReader* r, const MediumPreset** preset, double* phi) {
   if (!*preset) return r->Fail("medium", medium, "one of " + presets, "not a preset");
   *phi = 0;
   if ((*preset)->phi_dependent) {
-    const std::string accepted = "a volume fraction in [" + Format((*preset)->phi_min) + ", " +
-                                 Format((*preset)->phi_max) + "] for medium '" + medium + "'";
+    const std::string accepted = "a volume fraction in [" + FormatNumber((*preset)->phi_min) +
+                                 ", " + FormatNumber((*preset)->phi_max) + "] for medium '" +
+                                 medium + "'";
     if (!r->Has("phi")) return r->Fail("phi", "", accepted, "missing");
-    return r->Number("phi", 0, (*preset)->phi_min, (*preset)->phi_max, false, accepted.c_str(),
-                     phi);
+    return r->Number("phi", 0, {(*preset)->phi_min, (*preset)->phi_max}, accepted, phi);
   }
   if (r->Has("phi")) {
     std::string dependent;
@@ -70,9 +81,11 @@ bool ReadMedium(ConfigReader* r, const MediumPreset** preset, double* phi) {
 
 // The dynamic term's keys (rft, rft3d): density only means something when lambda > 0.
 bool ReadDynamic(ConfigReader* r, const MediumPreset& preset, DynamicTerm* dynamic) {
-  if (!r->Number("dynamic_lambda", 0, 0, kInf, false, "a number >= 0 (0: off)", &dynamic->lambda) ||
-      !r->Number("density", preset.bulk_density, 0, kInf, true, "a bulk density > 0 in kg/m^3",
-                 &dynamic->density)) {
+  if (!r->Number("dynamic_lambda", 0, {0, kMaxDynamicLambda},
+                 "a number >= 0 and <= " + FormatNumber(kMaxDynamicLambda) + " (0: off)",
+                 &dynamic->lambda) ||
+      !r->Number("density", preset.bulk_density, {0, kMaxDensity, true},
+                 "a bulk density " + DensityAccepted(), &dynamic->density)) {
     return false;
   }
   if (dynamic->lambda == 0 && r->Has("density")) {
@@ -143,11 +156,11 @@ std::unique_ptr<ForceLaw> ReadForceModel(ConfigReader* r, double v_reg, std::str
 
   if (name == "yield") {
     YieldCoefficients c = YieldCoefficientsAt(*preset, phi);
-    if (!r->Number("alpha_p", c.alpha_p, 0, kInf, true, kStress, &c.alpha_p) ||
-        !r->Number("alpha_d", c.alpha_d, 0, kInf, true, kStress, &c.alpha_d) ||
-        !r->Number("alpha_up", c.alpha_up, 0, kInf, true, kStress, &c.alpha_up) ||
-        !r->Number("friction", c.friction, 0, kInf, false, "a friction coefficient >= 0",
-                   &c.friction)) {
+    const Range stress = {0, kMaxStressPerDepth, true};
+    if (!r->Number("alpha_p", c.alpha_p, stress, StressAccepted(), &c.alpha_p) ||
+        !r->Number("alpha_d", c.alpha_d, stress, StressAccepted(), &c.alpha_d) ||
+        !r->Number("alpha_up", c.alpha_up, stress, StressAccepted(), &c.alpha_up) ||
+        !r->Number("friction", c.friction, {0, kMaxFriction}, FrictionAccepted(), &c.friction)) {
       return nullptr;
     }
     return std::make_unique<YieldLaw>(c, v_reg);
@@ -159,7 +172,8 @@ std::unique_ptr<ForceLaw> ReadForceModel(ConfigReader* r, double v_reg, std::str
     RftCoefficients c = RftCoefficientsAt(*preset, phi);
     if (r->Has("zeta")) {
       double zeta;
-      if (!r->Number("zeta", 0, 0, kInf, true, kStress, &zeta)) return nullptr;
+      if (!r->Number("zeta", 0, {0, kMaxStressPerDepth, true}, StressAccepted(), &zeta))
+        return nullptr;
       c = GenericRft(zeta);  // Li 2013's generic set scaled by zeta
     }
     return std::make_unique<RftLaw>(c, v_reg, dynamic);
@@ -171,7 +185,7 @@ std::unique_ptr<ForceLaw> ReadForceModel(ConfigReader* r, double v_reg, std::str
   // 89 mu).
   double mu_s = YieldCoefficientsAt(*preset, phi).friction;
   double xi_n = YieldCoefficientsAt(*preset, phi).alpha_p / kRft3dPlateFactor;
-  if (!r->Number("friction", mu_s, 0, kInf, false, "a friction coefficient >= 0", &mu_s)) {
+  if (!r->Number("friction", mu_s, {0, kMaxFriction}, FrictionAccepted(), &mu_s)) {
     return nullptr;
   }
   const bool has_rho = r->Has("critical_density"), has_mu = r->Has("internal_friction");
@@ -183,8 +197,12 @@ std::unique_ptr<ForceLaw> ReadForceModel(ConfigReader* r, double v_reg, std::str
   }
   if (has_rho) {
     double rho_c, mu;
-    if (!r->Number("critical_density", 0, 0, kInf, true, "a density > 0 in kg/m^3", &rho_c) ||
-        !r->Number("internal_friction", 0, 0, 2, true, "a friction coefficient in (0, 2]", &mu)) {
+    // Agarwal 2023's xi_n at both bounds (3e4 kg/m^3, mu = 2) is 1.7e9 N/m^3, below
+    // kMaxStressPerDepth.
+    if (!r->Number("critical_density", 0, {0, kMaxDensity, true}, "a density " + DensityAccepted(),
+                   &rho_c) ||
+        !r->Number("internal_friction", 0, {0, kMaxFriction, true},
+                   "a friction coefficient in (0, " + FormatNumber(kMaxFriction) + "]", &mu)) {
       return nullptr;
     }
     xi_n = Rft3dScale(rho_c, mu);

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -31,8 +32,6 @@ const std::vector<const char*>& AllKeys() {
   return keys;
 }
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 std::string Name(const mjModel* m, mjtObj type, int id) {
   const char* name = mj_id2name(m, type, id);
   return name && name[0] ? std::string(name) : "#" + std::to_string(id);
@@ -41,12 +40,6 @@ std::string Name(const mjModel* m, mjtObj type, int id) {
 std::string GeomLabel(const mjModel* m, int g) {
   return "geom '" + Name(m, mjOBJ_GEOM, g) + "' (body '" + Name(m, mjOBJ_BODY, m->geom_bodyid[g]) +
          "')";
-}
-
-std::string Format(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
 }
 
 bool ToShape(int type, Shape* shape) {
@@ -120,7 +113,11 @@ bool ReadSurface(const mjModel* m, ConfigReader* r, double* height, int* plane) 
   if (number && g >= 0) {
     return r->Fail("surface", text, accepted, "ambiguous (both a number and a geom name)");
   }
+  const std::string bounded = "within +-" + FormatNumber(kMaxCoordinate) + " m";
   if (number) {
+    if (!(std::abs(value) <= kMaxCoordinate)) {
+      return r->Fail("surface", text, std::string(accepted) + ", " + bounded, "out of range");
+    }
     *height = value;
     return true;
   }
@@ -138,6 +135,10 @@ bool ReadSurface(const mjModel* m, ConfigReader* r, double* height, int* plane) 
   mju_rotVecQuat(normal, z, quat);
   if (normal[2] < 1 - 1e-9) {
     return r->Fail("surface", text, accepted, "a plane that is not horizontal (normal not +z)");
+  }
+  if (!(std::abs(pos[2]) <= kMaxCoordinate)) {
+    return r->Fail("surface", text, std::string(accepted) + ", " + bounded,
+                   "a plane at height " + FormatNumber(pos[2]));
   }
   *height = pos[2];
   *plane = g;
@@ -203,6 +204,21 @@ double MaxStressPerDepth(const ForceLaw& law) {
   return best;
 }
 
+// Builds the instance (d non-null: attaches it to d; null: validates only, cutting nothing), or
+// copies the error into `message` (truncated to kErrorMessageSize) and returns false. Everything
+// Create built is freed when this returns, so that the caller can raise mju_error, which does not
+// return (while a model compiles MuJoCo longjmps out of it, skipping C++ destructors).
+bool Build(const mjModel* m, mjData* d, int instance, char (&message)[kErrorMessageSize]) {
+  std::string error;
+  std::unique_ptr<Granular> g = Granular::Create(m, d, instance, &error, /*cut=*/d != nullptr);
+  if (!g) {
+    std::snprintf(message, sizeof(message), "%s", error.c_str());
+    return false;
+  }
+  if (d) d->plugin_data[instance] = reinterpret_cast<uintptr_t>(g.release());
+  return true;
+}
+
 }  // namespace
 
 int Granular::StateSize(const mjModel* m, int instance) {
@@ -214,24 +230,26 @@ int Granular::StateSize(const mjModel* m, int instance) {
   return static_cast<int>(size);
 }
 
-std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int instance) {
+std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int instance,
+                                           std::string* message, bool cut) {
   (void)d;
   ConfigReader r(m, instance, kGranularPluginName);
   std::unique_ptr<Granular> g(new Granular());
   g->name_ = r.instance_name();
 
-  // mju_error, not a warning: while a model compiles, MuJoCo turns it into the load error, so the
-  // user sees this message (not a generic "init failed") from mj_loadXML or MjModel.from_xml_*.
-  const auto fail = [&r]() -> std::unique_ptr<Granular> {
-    mju_error("%s", r.error().c_str());
+  // No mju_error here: it does not return (while a model compiles MuJoCo longjmps out of it), so
+  // it would skip the destructors of everything built so far. The caller raises it (init).
+  const auto fail = [&r, message]() -> std::unique_ptr<Granular> {
+    *message = r.error();
     return nullptr;
   };
 
   double element_size, v_reg;
   int plane;
   std::set<int> tagged;
-  if (!r.Number("regularization_speed", kDefaultRegularizationSpeed, 0, kInf, true,
-                "a speed > 0 in m/s", &v_reg)) {
+  if (!r.Number(
+          "regularization_speed", kDefaultRegularizationSpeed, {0, kMaxRegularizationSpeed, true},
+          "a speed > 0 and <= " + FormatNumber(kMaxRegularizationSpeed) + " in m/s", &v_reg)) {
     return fail();
   }
   const std::string support = r.Text("static_support");
@@ -240,7 +258,8 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
     return fail();
   }
   double yield_displacement;
-  if (!r.Number("yield_displacement", kDefaultYieldDisplacement, 0, kInf, true, "a length > 0 in m",
+  if (!r.Number("yield_displacement", kDefaultYieldDisplacement, {0, kMaxYieldDisplacement, true},
+                "a length > 0 and <= " + FormatNumber(kMaxYieldDisplacement) + " in m",
                 &yield_displacement)) {
     return fail();
   }
@@ -253,8 +272,8 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
   }
   g->law_ = ReadForceModel(&r, v_reg, &g->model_);
   if (!g->law_ ||
-      !r.Number("element_size", kDefaultElementSize, 0, kInf, true, "a length > 0 in m",
-                &element_size) ||
+      !r.Number("element_size", kDefaultElementSize, {0, kMaxElementSize, true},
+                "a length > 0 and <= " + FormatNumber(kMaxElementSize) + " in m", &element_size) ||
       !ReadSurface(m, &r, &g->surface_height_, &plane) || !ReadTags(m, instance, &r, &tagged) ||
       !ReadDrawConfig(&r, &g->draw_)) {
     return fail();
@@ -278,6 +297,20 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
                     "capsule, cylinder, ellipsoid, mesh");
       return fail();
     }
+    // Geoms within kMaxCoordinate keep element areas, depths and so forces finite. Their size:
+    // the largest of geom_size (geom_rbound is not set yet in nstate), a mesh's bounding radius.
+    const double* geom_size = m->geom_size + 3 * geom;
+    const double extent = shape == Shape::kMesh
+                              ? m->geom_rbound[geom]
+                              : std::max({geom_size[0], geom_size[1], geom_size[2]});
+    const double position = std::abs(m->geom_pos[3 * geom]) + std::abs(m->geom_pos[3 * geom + 1]) +
+                            std::abs(m->geom_pos[3 * geom + 2]);
+    if (!(extent <= kMaxCoordinate) || !(position <= kMaxCoordinate)) {
+      r.FailMessage(GeomLabel(m, geom) + " has a size of " + FormatNumber(extent) + " m at " +
+                    FormatNumber(position) + " m from its body; accepted: tagged geoms within " +
+                    FormatNumber(kMaxCoordinate) + " m");
+      return fail();
+    }
     if (plane >= 0 && Collides(m, geom, plane)) {
       r.FailMessage(GeomLabel(m, geom) + " also collides with the surface plane '" +
                     Name(m, mjOBJ_GEOM, plane) +
@@ -285,6 +318,8 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
                     "optional rigid floor below the bed");
       return fail();
     }
+    // Validation only (nstate): mesh data is not in the model yet, so meshes are counted at init.
+    if (!cut && shape == Shape::kMesh) continue;
     TriangleMesh mesh;
     ShapeSpec spec;
     spec.shape = shape;
@@ -311,11 +346,12 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
                                               : kDefaultElementSize;
     total += CountElements(spec, size);
     if (total > kMaxElements) {
-      r.Fail("element_size", r.Has("element_size") ? r.Text("element_size") : Format(size),
+      r.Fail("element_size", r.Has("element_size") ? r.Text("element_size") : FormatNumber(size),
              "a size giving at most " + std::to_string(kMaxElements) + " elements in all",
              "too fine (at " + GeomLabel(m, geom) + ")");
       return fail();
     }
+    if (!cut) continue;
     if (g->bodies_.empty() || g->bodies_.back() != body) g->bodies_.push_back(body);
     TaggedGeom tg{geom, body, static_cast<int>(g->bodies_.size()) - 1, {}, {}, {}, {}};
     std::string error;
@@ -333,6 +369,7 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
     if (g->draw_.forces) tg.element_forces.assign(tg.elements.size(), Eigen::Vector3d::Zero());
     g->geoms_.push_back(std::move(tg));
   }
+  if (!cut) return g;
   // State layout: static support, shear bands (per tagged body), memory (per cell).
   const int nbody = static_cast<int>(g->bodies_.size());
   g->state_adr_ = m->plugin_stateadr[instance];
@@ -606,12 +643,23 @@ void Granular::RegisterPlugin() {
   plugin.capabilityflags |= mjPLUGIN_PASSIVE;
   plugin.nattribute = static_cast<int>(AllKeys().size());
   plugin.attributes = AllKeys().data();
-  plugin.nstate = +[](const mjModel* m, int instance) { return Granular::StateSize(m, instance); };
+  // Bad input is refused here already, the first callback of a compile, where no mjData exists
+  // yet: MuJoCo's compiler frees its partial model after the error, but an mju_error from init
+  // leaks the mjData being made (~160 kB; MuJoCo 4.0.1 frees it only when init returns -1, and
+  // then replaces the message with "plugin->init failed"). mju_error, not a warning: while a model
+  // compiles, MuJoCo turns it into the load error, so the user sees this message from mj_loadXML
+  // or MjModel.from_xml_*. Raised where only a fixed-size copy of the message is alive.
+  plugin.nstate = +[](const mjModel* m, int instance) {
+    char message[kErrorMessageSize];
+    if (!Build(m, nullptr, instance, message)) mju_error("%s", message);
+    return Granular::StateSize(m, instance);
+  };
+  // What nstate could not check (meshes' elements, cutting) fails here, as mju_error too.
   plugin.init = +[](const mjModel* m, mjData* d, int instance) {
-    std::unique_ptr<Granular> g = Granular::Create(m, d, instance);
-    if (!g) return -1;
-    d->plugin_data[instance] = reinterpret_cast<uintptr_t>(g.release());
-    return 0;
+    char message[kErrorMessageSize];
+    if (Build(m, d, instance, message)) return 0;
+    mju_error("%s", message);
+    return -1;  // if a user's error handler returns
   };
   plugin.destroy = +[](mjData* d, int instance) {
     delete reinterpret_cast<Granular*>(d->plugin_data[instance]);

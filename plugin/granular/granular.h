@@ -35,8 +35,20 @@ inline constexpr double kDefaultElementSize = 0.005;         // m, curved
 inline constexpr double kDefaultFlatElementSize = 0.02;      // m, boxes and meshes
 inline constexpr double kDefaultRegularizationSpeed = 1e-3;  // m/s
 inline constexpr double kDefaultYieldDisplacement = 1e-4;    // m
+// Upper bounds of the keys (README, "Config keys"). regularization_speed: the experiments intrude
+// at 1 mm/s to 0.5 m/s and v_reg is meant well below that; above 1 m/s the law would be a viscous
+// drag at every speed they reach.
+inline constexpr double kMaxRegularizationSpeed = 1;  // m/s
+// yield_displacement: ten 1 mm grains; the grains' elastic range is a fraction of one grain.
+inline constexpr double kMaxYieldDisplacement = 0.01;  // m
+// element_size: larger than any geom of a scene: each face is then one element (or, curved, the
+// coarsest cut).
+inline constexpr double kMaxElementSize = 10;  // m
 // Refuse scenes that would cut more elements than this (memory and load time), total.
 inline constexpr long long kMaxElements = 4000000;
+// Load errors are copied into a buffer of this size before mju_error raises them (longer ones are
+// truncated; MuJoCo's own error buffers are about this size).
+inline constexpr int kErrorMessageSize = 1024;
 
 class Granular {
  public:
@@ -54,9 +66,14 @@ class Granular {
     std::vector<Eigen::Vector3d> element_forces;
   };
 
-  // Validates the config and builds the instance. On bad input raises mju_error with one message
-  // naming the instance, key, value and what is accepted (the model then fails to load).
-  static std::unique_ptr<Granular> Create(const mjModel* m, mjData* d, int instance);
+  // Validates the config and builds the instance. On bad input returns nullptr with one message
+  // in *message naming the instance, key, value and what is accepted, having freed everything it
+  // built; the plugin's callbacks then raise it with mju_error (the model fails to load). With
+  // cut false it only validates what the model holds before mesh data is compiled (nstate): every
+  // key, the tags, the geoms' types and sizes, the non-mesh element count; it cuts nothing and
+  // returns an instance without geoms.
+  static std::unique_ptr<Granular> Create(const mjModel* m, mjData* d, int instance,
+                                          std::string* message, bool cut);
 
   // Adds the granular forces to d->qfrc_passive. Depends only on the state in d.
   void Compute(const mjModel* m, mjData* d);

@@ -1,7 +1,7 @@
 #include "plugin/granular/memory_config.h"
 
 #include <algorithm>
-#include <limits>
+#include <cmath>
 #include <string>
 
 #include "plugin/core/medium.h"
@@ -9,18 +9,17 @@
 namespace terradyn {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+std::string ExtentAccepted() {
+  return "four numbers 'x_min x_max y_min y_max' in m within +-" + FormatNumber(kMaxCoordinate) +
+         ", x_max > x_min, y_max > y_min";
+}
 
-const char* kExtentAccepted =
-    "four numbers 'x_min x_max y_min y_max' in m, x_max > x_min, "
-    "y_max > y_min";
-
-// "x_min x_max y_min y_max"; false if it does not parse as such.
+// "x_min x_max y_min y_max" within kMaxCoordinate; false if it does not parse as such.
 bool ParseExtent(const std::string& text, MemoryParams* p) {
   std::vector<double> v;
   for (const std::string& item : SplitNames(text)) {
     double x;
-    if (!ParseNumber(item, &x)) return false;
+    if (!ParseNumber(item, &x) || !(std::abs(x) <= kMaxCoordinate)) return false;
     v.push_back(x);
   }
   if (v.size() != 4 || !(v[1] > v[0]) || !(v[3] > v[2])) return false;
@@ -83,7 +82,8 @@ long long MemoryCells(const ConfigReader& r) {
   MemoryParams p;
   double cell = kDefaultMemoryCell;
   if (!ParseExtent(r.Text("memory_extent"), &p)) return 0;
-  if (r.Has("memory_cell") && (!ParseNumber(r.Text("memory_cell"), &cell) || !(cell > 0))) {
+  if (r.Has("memory_cell") &&
+      (!ParseNumber(r.Text("memory_cell"), &cell) || !(cell > 0) || !(cell <= kMaxMemoryCell))) {
     return 0;
   }
   const long long n = MediumMemory::CellsAlong(p.x_min, p.x_max, cell) *
@@ -109,10 +109,10 @@ bool ReadMemoryConfig(ConfigReader* r, MemoryConfig* out) {
     if (!PresetWithPhi(r, "memory", &preset, &phi)) return false;
     MemoryParams& p = out->params;
     const std::string extent = r->Text("memory_extent");
-    if (extent.empty()) return r->Fail("memory_extent", "", kExtentAccepted, "missing");
-    if (!ParseExtent(extent, &p)) return r->Fail("memory_extent", extent, kExtentAccepted);
-    if (!r->Number("memory_cell", kDefaultMemoryCell, 0, kInf, true, "a length > 0 in m",
-                   &p.cell)) {
+    if (extent.empty()) return r->Fail("memory_extent", "", ExtentAccepted(), "missing");
+    if (!ParseExtent(extent, &p)) return r->Fail("memory_extent", extent, ExtentAccepted());
+    if (!r->Number("memory_cell", kDefaultMemoryCell, {0, kMaxMemoryCell, true},
+                   "a length > 0 and <= " + FormatNumber(kMaxMemoryCell) + " in m", &p.cell)) {
       return false;
     }
     const long long cells = MediumMemory::CellsAlong(p.x_min, p.x_max, p.cell) *
@@ -127,20 +127,23 @@ bool ReadMemoryConfig(ConfigReader* r, MemoryConfig* out) {
     // at phi - memory_loosening (linear in phi; below the preset's range its straight line
     // extended [assumed], and no less than zero: grains that loose carry nothing).
     double loosening;
-    if (!r->Number("memory_loosening", kDefaultMemoryLoosening, 0, phi, true,
+    if (!r->Number("memory_loosening", kDefaultMemoryLoosening, {0, phi, true},
                    "a volume fraction > 0 (lost by fully disturbed grains), at most the bed's phi",
                    &loosening)) {
       return false;
     }
     const double fresh = YieldCoefficientsAt(*preset, phi).alpha_p;
     p.loosened_ratio = std::max(0.0, YieldCoefficientsAt(*preset, phi - loosening).alpha_p) / fresh;
-    if (!r->Number("memory_gain", kDefaultMemoryGain, 0, kInf, true, "a number > 0", &p.gain) ||
-        !r->Number("memory_relax_time", kDefaultMemoryRelaxTime, 0, kInf, true, "a time > 0 in s",
-                   &p.relax_time) ||
-        !r->Number("memory_hold", kDefaultMemoryHold, 0, kInf, false, "a time >= 0 in s",
+    const std::string time = " and <= " + FormatNumber(kMaxMemoryTime) + " in s";
+    if (!r->Number("memory_gain", kDefaultMemoryGain, {0, kMaxMemoryGain, true},
+                   "a number > 0 and <= " + FormatNumber(kMaxMemoryGain), &p.gain) ||
+        !r->Number("memory_relax_time", kDefaultMemoryRelaxTime, {0, kMaxMemoryTime, true},
+                   "a time > 0" + time, &p.relax_time) ||
+        !r->Number("memory_hold", kDefaultMemoryHold, {0, kMaxMemoryTime}, "a time >= 0" + time,
                    &p.hold) ||
-        !r->Number("memory_spread", kDefaultMemorySpread, 0, kInf, false,
-                   "a number >= 0 (radius of the disturbed zone per depth; 0: swept cells only)",
+        !r->Number("memory_spread", kDefaultMemorySpread, {0, kMaxMemorySpread},
+                   "a number >= 0 and <= " + FormatNumber(kMaxMemorySpread) +
+                       " (radius of the disturbed zone per depth; 0: swept cells only)",
                    &p.spread)) {
       return false;
     }
@@ -152,13 +155,16 @@ bool ReadMemoryConfig(ConfigReader* r, MemoryConfig* out) {
   if (!PresetWithPhi(r, "dilatancy", &preset, &phi)) return false;
   ShearBandParams& b = out->band;
   b.phi = phi;
-  return r->Number("critical_phi", kDefaultCriticalPhi, 0, 1, true, "a volume fraction in (0, 1)",
-                   &b.phi_c) &&
-         r->Number("dilatancy_amplitude", kDefaultDilatancyAmplitude, 0, kInf, false,
-                   "a number >= 0 (relative amplitude per unit phi - critical_phi)",
+  return r->Number("critical_phi", kDefaultCriticalPhi, {0, 1, true, true},
+                   "a volume fraction in (0, 1)", &b.phi_c) &&
+         r->Number("dilatancy_amplitude", kDefaultDilatancyAmplitude, {0, kMaxDilatancyAmplitude},
+                   "a number >= 0 and <= " + FormatNumber(kMaxDilatancyAmplitude) +
+                       " (relative amplitude per unit phi - critical_phi)",
                    &b.amplitude_gain) &&
-         r->Number("dilatancy_period", kDefaultDilatancyPeriod, 0, kInf, true,
-                   "a number > 0 (period's displacement per intruder depth)", &b.period_per_depth);
+         r->Number("dilatancy_period", kDefaultDilatancyPeriod, {0, kMaxDilatancyPeriod, true},
+                   "a number > 0 and <= " + FormatNumber(kMaxDilatancyPeriod) +
+                       " (period's displacement per intruder depth)",
+                   &b.period_per_depth);
 }
 
 }  // namespace terradyn

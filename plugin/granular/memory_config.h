@@ -39,6 +39,20 @@ inline constexpr double kDefaultDilatancyAmplitude = 20;  // per unit phi - phi_
 inline constexpr double kDefaultDilatancyPeriod = 1;      // displacement per depth
 // Refuse memory grids with more cells than this (state size).
 inline constexpr long long kMaxMemoryCells = 4000000;
+// Upper bounds of the keys (README, "Config keys"); memory_extent lies within kMaxCoordinate.
+// memory_cell: as element_size's bound, larger than any scene's intruders.
+inline constexpr double kMaxMemoryCell = 10;  // m
+// memory_gain: at 1000 a sweep of a thousandth of a cell's grains loosens it fully (D is capped
+// at 1), so every touch already does; more changes nothing.
+inline constexpr double kMaxMemoryGain = 1000;
+// memory_relax_time, memory_hold: 1e6 s (11 days), longer than any run.
+inline constexpr double kMaxMemoryTime = 1e6;  // s
+// memory_spread: a zone 100 depths wide, beyond any grid around a buried intruder.
+inline constexpr double kMaxMemorySpread = 100;
+// dilatancy_amplitude: A is capped at 0.9, which 1000 reaches 0.0009 above critical_phi.
+inline constexpr double kMaxDilatancyAmplitude = 1000;
+// dilatancy_period: a band 1000 depths long never fails within a run's travel.
+inline constexpr double kMaxDilatancyPeriod = 1000;
 
 struct MemoryConfig {
   bool memory = false;

@@ -58,10 +58,14 @@ bool ReadDrawConfig(ConfigReader* r, DrawConfig* out) {
   return ReadSwitch(r, "draw_forces", defaults.forces, &out->forces) &&
          ReadSwitch(r, "draw_elements", defaults.elements, &out->elements) &&
          ReadSwitch(r, "draw_surface", defaults.surface, &out->surface) &&
-         r->Number("draw_stress_max", defaults.stress_max, 0, kInf, true,
-                   "a stress > 0 in N/m^2 (the top of the arrow colour ramp)", &out->stress_max) &&
-         r->Number("draw_arrow_length", defaults.arrow_length, 0, kInf, true,
-                   "a length > 0 in m (the arrow length at draw_stress_max)", &out->arrow_length);
+         r->Number("draw_stress_max", defaults.stress_max, {0, kMaxDrawStress, true},
+                   "a stress > 0 and <= " + FormatNumber(kMaxDrawStress) +
+                       " in N/m^2 (the top of the arrow colour ramp)",
+                   &out->stress_max) &&
+         r->Number("draw_arrow_length", defaults.arrow_length, {0, kMaxDrawArrowLength, true},
+                   "a length > 0 and <= " + FormatNumber(kMaxDrawArrowLength) +
+                       " in m (the arrow length at draw_stress_max)",
+                   &out->arrow_length);
 }
 
 void StressColor(double fraction, float rgb[3]) {
@@ -173,6 +177,7 @@ void Granular::Visualize(const mjModel* m, mjData* d, const mjvOption* opt, mjvS
       if (!geom) continue;
       // The arrow ends on its element, pointing along the force the grains exert on it.
       const double length = draw_.arrow_length * stress / draw_.stress_max;
+      if (!std::isfinite(length)) continue;  // a tiny draw_stress_max: no finite arrow to draw
       const Eigen::Vector3d from = center - length * f / force;
       mjv_connector(geom, mjGEOM_ARROW, std::min(0.2 * size, 0.1 * length), from.data(),
                     center.data());

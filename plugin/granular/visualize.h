@@ -28,6 +28,10 @@ namespace terradyn {
 // Defaults of the drawing keys (plugin/granular/README.md).
 inline constexpr double kDefaultDrawStressMax = 5e4;     // N/m^2: 10 cm deep in packed poppy seeds
 inline constexpr double kDefaultDrawArrowLength = 0.03;  // m, at draw_stress_max
+// Upper bounds (README, "Config keys"): the stress under kMaxStressPerDepth 10 m deep; an arrow
+// as long as the largest element.
+inline constexpr double kMaxDrawStress = 1e11;     // N/m^2
+inline constexpr double kMaxDrawArrowLength = 10;  // m
 
 struct DrawConfig {
   bool forces = true;

@@ -2,9 +2,13 @@
 // key, the value and what is accepted.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <cmath>
+#include <cstdio>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tests/plugin/test_util.h"
@@ -255,6 +259,130 @@ std::vector<BadCase> Cases() {
        Config(key("phi", "0.6") + key("critical_phi", "0.6"), "poppy_seeds"),
        kPlate,
        {"'critical_phi'", "dilatancy true", "not used"}},
+      // Upper bounds (issue #13): every numeric key has one; overflow in derived quantities is
+      // refused. On 755d169 each of these loaded (alpha_d 1e308 gave NaN forces on the first
+      // step; the memory grids overflowed their cell count; critical_phi 1 was accepted).
+      {"alpha_d_overflows",
+       Config(key("alpha_d", "1e308")),
+       kPlate,
+       {"'alpha_d'", "'1e308'", "out of range", "<= 1e+10"}},
+      {"alpha_p_too_large", Config(key("alpha_p", "2e10")), kPlate, {"'alpha_p'", "<= 1e+10"}},
+      {"alpha_up_too_large", Config(key("alpha_up", "1e300")), kPlate, {"'alpha_up'", "<= 1e+10"}},
+      {"friction_too_large", Config(key("friction", "2.5")), kPlate, {"'friction'", "<= 2"}},
+      {"zeta_too_large",
+       Config(key("model", "rft") + key("zeta", "1e11")),
+       kPlate,
+       {"'zeta'", "'1e11'", "<= 1e+10"}},
+      {"density_too_large",
+       Config(key("model", "rft") + key("dynamic_lambda", "1") + key("density", "1e300")),
+       kPlate,
+       {"'density'", "'1e300'", "out of range", "<= 30000"}},
+      {"dynamic_lambda_too_large",
+       Config(key("model", "rft3d") + key("dynamic_lambda", "1e300")),
+       kPlate,
+       {"'dynamic_lambda'", "'1e300'", "<= 100"}},
+      {"critical_density_too_large",
+       Config(key("model", "rft3d") + key("critical_density", "1e5") +
+              key("internal_friction", "0.45")),
+       kPlate,
+       {"'critical_density'", "'1e5'", "<= 30000"}},
+      {"regularization_speed_too_large",
+       Config(key("regularization_speed", "2")),
+       kPlate,
+       {"'regularization_speed'", "'2'", "<= 1"}},
+      {"yield_displacement_too_large",
+       Config(key("yield_displacement", "0.1")),
+       kPlate,
+       {"'yield_displacement'", "'0.1'", "<= 0.01"}},
+      {"element_size_too_large",
+       Config(key("element_size", "1e300")),
+       kPlate,
+       {"'element_size'", "'1e300'", "<= 10"}},
+      {"surface_too_far",
+       Config("", "poppy_seeds_loose", "1e300"),
+       kPlate,
+       {"'surface'", "'1e300'", "out of range", "within +-1e+06 m"}},
+      {"surface_plane_too_far",
+       Config("", "poppy_seeds_loose", "far"),
+       std::string(kPlate) +
+           R"(<geom name="far" type="plane" size="1 1 0.1" pos="0 0 -1e7" contype="0"
+                    conaffinity="0"/>)",
+       {"'surface'", "'far'", "a plane at height -1e+07", "within +-1e+06 m"}},
+      {"tagged_geom_too_large",
+       Config(key("geoms", "huge")),
+       std::string(kPlate) + R"(<body name="big"><joint type="slide" axis="0 0 1"/>
+            <geom name="huge" type="sphere" size="1e7" contype="0" conaffinity="0"/></body>)",
+       {"geom 'huge'", "a size of 1e+07", "within 1e+06 m"}},
+      {"memory_extent_cell_count_overflows",
+       Config(key("phi", "0.6") + key("memory", "true") +
+                  key("memory_extent", "0 4294967296 0 4294967296"),
+              "poppy_seeds"),
+       kPlate,
+       {"'memory_extent'", "'0 4294967296 0 4294967296'", "within +-1e+06"}},
+      {"memory_extent_huge",
+       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1e300 1e300 -1 1"),
+              "poppy_seeds"),
+       kPlate,
+       {"'memory_extent'", "'-1e300 1e300 -1 1'", "within +-1e+06"}},
+      {"memory_cells_saturate",
+       Config(key("phi", "0.6") + key("memory", "true") +
+                  key("memory_extent", "-1e6 1e6 -1e6 1e6") + key("memory_cell", "1e-300"),
+              "poppy_seeds"),
+       kPlate,
+       {"'memory_cell'", "'1e-300'", "too fine", "at most 4000000 cells"}},
+      {"memory_cell_too_large",
+       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1 1 -1 1") +
+                  key("memory_cell", "100"),
+              "poppy_seeds"),
+       kPlate,
+       {"'memory_cell'", "'100'", "<= 10"}},
+      {"memory_gain_too_large",
+       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1 1 -1 1") +
+                  key("memory_gain", "1e300"),
+              "poppy_seeds"),
+       kPlate,
+       {"'memory_gain'", "<= 1000"}},
+      {"memory_relax_time_too_large",
+       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1 1 -1 1") +
+                  key("memory_relax_time", "1e7"),
+              "poppy_seeds"),
+       kPlate,
+       {"'memory_relax_time'", "<= 1e+06"}},
+      {"memory_hold_too_large",
+       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1 1 -1 1") +
+                  key("memory_hold", "1e7"),
+              "poppy_seeds"),
+       kPlate,
+       {"'memory_hold'", "<= 1e+06"}},
+      {"memory_spread_too_large",
+       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1 1 -1 1") +
+                  key("memory_spread", "1000"),
+              "poppy_seeds"),
+       kPlate,
+       {"'memory_spread'", "<= 100"}},
+      {"critical_phi_one",
+       Config(key("phi", "0.6") + key("dilatancy", "true") + key("critical_phi", "1"),
+              "poppy_seeds"),
+       kPlate,
+       {"'critical_phi'", "'1'", "out of range", "(0, 1)"}},
+      {"dilatancy_amplitude_too_large",
+       Config(key("phi", "0.6") + key("dilatancy", "true") + key("dilatancy_amplitude", "1e4"),
+              "poppy_seeds"),
+       kPlate,
+       {"'dilatancy_amplitude'", "<= 1000"}},
+      {"dilatancy_period_too_large",
+       Config(key("phi", "0.6") + key("dilatancy", "true") + key("dilatancy_period", "1e4"),
+              "poppy_seeds"),
+       kPlate,
+       {"'dilatancy_period'", "<= 1000"}},
+      {"draw_stress_max_too_large",
+       Config(key("draw_stress_max", "1e300")),
+       kPlate,
+       {"'draw_stress_max'", "<= 1e+11"}},
+      {"draw_arrow_length_too_large",
+       Config(key("draw_arrow_length", "100")),
+       kPlate,
+       {"'draw_arrow_length'", "<= 10"}},
       {"dilatancy_on_one_state_medium",
        Config(key("dilatancy", "true")),
        kPlate,
@@ -302,6 +430,141 @@ TEST(BadInputMuJoCo, GoodConfigLoads) {
   mjModel* m = LoadXml(Scene(Config(""), kPlate), &error);
   ASSERT_NE(m, nullptr) << error;
   mj_deleteModel(m);
+}
+
+// Every numeric key at its upper bound, and at a tiny positive value, loads and gives finite forces
+// and accelerations on a plate driven down into the grains (the bounds are safe, not only
+// enforced).
+TEST(BadInputBounds, KeysAtTheirBoundsGiveFiniteForces) {
+  const std::string yield_keys[][2] = {
+      {"alpha_p", "1e10"},   {"alpha_d", "1e10"},   {"alpha_up", "1e10"}, {"friction", "2"},
+      {"alpha_p", "1e-300"}, {"alpha_d", "1e-300"}, {"friction", "0"}};
+  const std::string rft_keys[][2] = {{"zeta", "1e10"},
+                                     {"dynamic_lambda", "100"},
+                                     {"zeta", "1e-300"},
+                                     {"dynamic_lambda", "1e-300"}};
+  const std::string common_keys[][2] = {
+      {"regularization_speed", "1"},  {"regularization_speed", "1e-300"},
+      {"yield_displacement", "0.01"}, {"yield_displacement", "1e-300"},
+      {"element_size", "10"},         {"draw_stress_max", "1e11"},
+      {"draw_stress_max", "1e-300"},  {"draw_arrow_length", "10"}};
+  const std::string memory_keys[][2] = {
+      {"memory_cell", "10"},        {"memory_gain", "1000"},         {"memory_gain", "1e-300"},
+      {"memory_relax_time", "1e6"}, {"memory_relax_time", "1e-300"}, {"memory_hold", "1e6"},
+      {"memory_spread", "100"},     {"memory_loosening", "1e-300"}};
+  const std::string dilatancy_keys[][2] = {{"critical_phi", "0.999"},
+                                           {"critical_phi", "1e-300"},
+                                           {"dilatancy_amplitude", "1000"},
+                                           {"dilatancy_period", "1000"},
+                                           {"dilatancy_period", "1e-300"}};
+  const auto kv = [](const std::string& k, const std::string& v) {
+    return "<config key=\"" + k + "\" value=\"" + v + "\"/>";
+  };
+  std::vector<std::pair<std::string, double>> configs;  // and the surface height
+  for (const auto& k : yield_keys) configs.push_back({Config(kv(k[0], k[1])), 0});
+  for (const auto& k : rft_keys) {
+    configs.push_back({Config(kv("model", "rft") + kv(k[0], k[1])), 0});
+  }
+  configs.push_back(
+      {Config(kv("model", "rft3d") + kv("dynamic_lambda", "100") + kv("density", "3e4") +
+              kv("critical_density", "3e4") + kv("internal_friction", "2")),
+       0});
+  for (const auto& k : common_keys) configs.push_back({Config(kv(k[0], k[1])), 0});
+  configs.push_back({Config("", "poppy_seeds_loose", "1e6"), 1e6});
+  configs.push_back({Config("", "poppy_seeds_loose", "-1e6"), -1e6});
+  const std::string memory = kv("phi", "0.64") + kv("memory", "true");
+  for (const auto& k : memory_keys) {
+    configs.push_back(
+        {Config(memory + kv("memory_extent", "-1 1 -1 1") + kv(k[0], k[1]), "poppy_seeds"), 0});
+  }
+  const std::string dilatancy = kv("phi", "0.64") + kv("dilatancy", "true");
+  for (const auto& k : dilatancy_keys) {
+    configs.push_back({Config(dilatancy + kv(k[0], k[1]), "poppy_seeds"), 0});
+  }
+  // A plate 1 cm in the grains (or wherever the surface is), driven down at 1 m/s.
+  const std::string plate = R"(
+    <body name="plate"><plugin instance="bed"/><joint name="z" type="slide" axis="0 0 1"/>
+      <geom type="box" size="0.02 0.02 0.002" mass="0.1" contype="0" conaffinity="0"/></body>)";
+  for (const auto& [config, surface] : configs) {
+    SCOPED_TRACE(config);
+    std::string error;
+    mjModel* m = LoadXml(Scene(config, plate), &error);
+    ASSERT_NE(m, nullptr) << error;
+    mjData* d = mj_makeData(m);
+    d->qpos[0] = surface - 0.01;
+    d->qvel[0] = -1;
+    bool finite = true;
+    for (int step = 0; step < 100 && finite; ++step) {
+      d->qfrc_applied[0] = -10;  // keep pushing
+      mj_step(m, d);
+      finite = std::isfinite(d->qfrc_passive[0]) && std::isfinite(d->qacc[0]) &&
+               std::isfinite(d->qpos[0]);
+    }
+    EXPECT_TRUE(finite) << "t = " << d->time << ": qfrc_passive " << d->qfrc_passive[0];
+    mj_deleteData(d);
+    mj_deleteModel(m);
+  }
+}
+
+// Resident memory of this process, bytes (/proc/self/statm's second field, in pages).
+long long ResidentBytes() {
+  long long size = 0, resident = 0;
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return -1;
+  const int read = std::fscanf(f, "%lld %lld", &size, &resident);
+  std::fclose(f);
+  return read == 2 ? resident * sysconf(_SC_PAGESIZE) : -1;
+}
+
+// Growth of the resident memory over `tries` calls of `load`, after 20 calls to warm up the
+// allocator and MuJoCo's caches.
+template <typename Load>
+long long ResidentGrowth(int tries, const Load& load) {
+  for (int i = 0; i < 20; ++i) load();
+  const long long before = ResidentBytes();
+  for (int i = 0; i < tries; ++i) load();
+  return ResidentBytes() - before;
+}
+
+// Every element of the plate is cut before the second tagged geom (a later body) is found to
+// collide with the surface plane, so a failed load has built about 4,000 elements (~0.7 MB) and
+// the instance, its law, strings and sets. MuJoCo raises the error by a longjmp, which skipped
+// their destructors when the plugin called mju_error with them alive: ~0.9 MB leaked per load,
+// 180 MB over 200 loads. Freed, the resident memory stays within the allocator's noise.
+constexpr long long kLeakBound = 8 << 20;  // bytes over 200 loads
+
+TEST(BadInputMemory, FailedLoadsFreeEverythingTheyBuilt) {
+  const std::string xml = Scene(Config("<config key=\"element_size\" value=\"0.001\"/>"
+                                       "<config key=\"geoms\" value=\"other\"/>",
+                                       "poppy_seeds_loose", "rigid"),
+                                R"(<geom name="rigid" type="plane" size="1 1 0.1" pos="0 0 -0.2"/>
+         <body name="plate" pos="0 0 0.1"><plugin instance="bed"/><joint type="slide" axis="0 0 1"/>
+           <geom type="box" size="0.02 0.02 0.002" mass="0.1" contype="0" conaffinity="0"/></body>
+         <body name="other" pos="0.5 0 0.1"><joint type="slide" axis="0 0 1"/>
+           <geom name="other" type="sphere" size="0.01" mass="0.1"/></body>)");
+  std::string error;
+  ASSERT_EQ(LoadXml(xml, &error), nullptr);
+  ASSERT_NE(error.find("geom 'other'"), std::string::npos) << error;
+  ASSERT_NE(error.find("collides with the surface plane 'rigid'"), std::string::npos) << error;
+  const long long growth = ResidentGrowth(200, [&] {
+    mjModel* m = LoadXml(xml, nullptr);
+    if (m) mj_deleteModel(m);
+  });
+  EXPECT_LT(growth, kLeakBound) << "resident memory grew by " << growth << " bytes";
+}
+
+TEST(BadInputMemory, LoadAndFreeCyclesDoNotLeak) {
+  const std::string xml = Scene(Config("<config key=\"element_size\" value=\"0.001\"/>"), kPlate);
+  const long long growth = ResidentGrowth(200, [&] {
+    std::string error;
+    mjModel* m = LoadXml(xml, &error);
+    ASSERT_NE(m, nullptr) << error;
+    mjData* d = mj_makeData(m);
+    mj_step(m, d);
+    mj_deleteData(d);
+    mj_deleteModel(m);
+  });
+  EXPECT_LT(growth, kLeakBound) << "resident memory grew by " << growth << " bytes";
 }
 
 }  // namespace
