@@ -110,7 +110,7 @@ Result Simulate(const std::string& xml, double seconds,
     mjData* d = mj_makeData(m);
     init(m, d);
     CostMeter cost(m);
-    const long steps = std::lround(seconds / m->opt.timestep);
+    const long steps = app::StepCount(seconds, m->opt.timestep, "the run's duration");
     for (long i = 0; i < steps; ++i) {
       if (before_step) before_step(m, d);
       cost.Step(m, d);

@@ -110,7 +110,49 @@ mjModel* LoadModelFromText(const std::string& xml, const std::string& label) {
   mjModel* m = mj_loadXML(file.c_str(), &vfs, error, sizeof(error));
   mj_deleteVFS(&vfs);
   if (!m) Die("cannot load " + label + ": " + error);
+  CheckTimestep(m, label);
   return m;
+}
+
+mjModel* LoadModelFile(const std::string& path) {
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+  if (!m) Die("cannot load '" + path + "': " + error);
+  CheckTimestep(m, "'" + path + "'");
+  return m;
+}
+
+std::string TimestepProblem(const mjModel* m, const std::string& label) {
+  const double dt = m->opt.timestep;
+  if (std::isfinite(dt) && dt > 0) return "";
+  std::ostringstream s;
+  s << label << " has timestep " << dt << "; accepted: a finite time step > 0 s";
+  return s.str();
+}
+
+void CheckTimestep(const mjModel* m, const std::string& label) {
+  const std::string problem = TimestepProblem(m, label);
+  if (!problem.empty()) Die(problem);
+}
+
+long StepCount(double duration, double timestep, const std::string& what) {
+  std::ostringstream s;
+  s << what << " = " << duration << " s";
+  if (!std::isfinite(timestep) || !(timestep > 0)) {
+    s << " with timestep " << timestep << " s; accepted: a finite time step > 0 s";
+    Die(s.str());
+  }
+  if (!std::isfinite(duration) || !(duration >= 0)) {
+    s << "; accepted: a finite duration >= 0 s";
+    Die(s.str());
+  }
+  const double steps = duration / timestep;
+  if (!(steps <= kMaxSteps)) {
+    s << " is " << steps << " steps of " << timestep << " s; accepted: at most " << kMaxSteps
+      << " steps";
+    Die(s.str());
+  }
+  return std::lround(steps);
 }
 
 std::string ReadFile(const std::string& path) {

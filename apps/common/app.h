@@ -42,8 +42,26 @@ class Options {
 std::string SetPluginConfig(const std::string& xml, const std::string& key,
                             const std::string& value);
 
-// Compiles MJCF text; on failure Die()s with MuJoCo's message.
+// Compiles MJCF text; on failure Die()s with MuJoCo's message, and so on a scene whose time step
+// is not a finite number > 0 (CheckTimestep).
 mjModel* LoadModelFromText(const std::string& xml, const std::string& label);
+
+// The same from a file (includes and meshes resolve from its folder).
+mjModel* LoadModelFile(const std::string& path);
+
+// "" when m's time step is a finite number > 0, else what is wrong with it. MuJoCo compiles a
+// NaN, zero or negative <option timestep>; stepping such a model never advances time (or runs
+// backwards), and step counts derived from it overflow.
+std::string TimestepProblem(const mjModel* m, const std::string& label);
+
+// Die()s with TimestepProblem's message unless the time step is fine.
+void CheckTimestep(const mjModel* m, const std::string& label);
+
+// Steps of `timestep` in `duration` (s; rounded), or Die()s: when the duration is not finite or
+// negative, when the time step is not finite and > 0, or when the count exceeds kMaxSteps. `what`
+// names the duration in the message (e.g. "option --duration").
+inline constexpr double kMaxSteps = 1e12;  // 11.6 days of simulated time at 1 ms: beyond any run
+long StepCount(double duration, double timestep, const std::string& what);
 
 // Reads a whole file, or Die()s.
 std::string ReadFile(const std::string& path);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "apps/common/app.h"
 #include "plugin/granular/granular.h"
 
 namespace terradyn::drag {
@@ -72,7 +73,7 @@ DragResult Drag(const mjModel* m, const DragSettings& s,
   }
   const Granular* bed = Granular::FromData(m, d, instance);
   d->ctrl[0] = s.speed;
-  const long steps = std::lround(s.distance / s.speed / m->opt.timestep);
+  const long steps = app::StepCount(s.distance / s.speed, m->opt.timestep, "the drag's duration");
   const long every = std::max(1L, std::lround(s.sample / s.speed / m->opt.timestep));
   double sum = 0, sum2 = 0, lift = 0;
   long n = 0;

@@ -53,8 +53,8 @@ Drag DragIntruder(const std::string& xml, const std::string& label, double speed
   mjData* d = mj_makeData(m);
   const Granular* bed = Granular::FromData(m, d, app::FindPluginInstance(m, kGranularPluginName));
   d->ctrl[0] = speed;
+  const long steps = app::StepCount(distance / speed, m->opt.timestep, "the drag's duration");
   recorder->BeginRun(m, label);
-  const long steps = std::lround(distance / speed / m->opt.timestep);
   Drag mean;
   long n = 0;
   for (long i = 0; i < steps; ++i) {

@@ -36,9 +36,7 @@ int Main(int argc, char** argv) {
   const std::string toggled = recorder.options().ApplyDrawToggles(xml);
   if (toggled == xml) {
     // Untouched: load from the file so that includes and meshes resolve from its folder.
-    char error[1024] = "";
-    m = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
-    if (!m) app::Die("cannot load '" + path + "': " + error);
+    m = app::LoadModelFile(path);
   } else {
     m = app::LoadModelFromText(toggled, "'" + path + "'");
   }
@@ -62,8 +60,8 @@ int Main(int argc, char** argv) {
              std::to_string(m->nu) + " actuators");
   }
   for (size_t i = 0; i < ctrl.size(); ++i) d->ctrl[i] = ctrl[i];
+  const long steps = app::StepCount(duration, m->opt.timestep, "option --duration");
   recorder.BeginRun(m, path);
-  const long steps = std::lround(duration / m->opt.timestep);
   for (long i = 0; i < steps; ++i) {
     mj_step(m, d);
     recorder.MaybeCapture(m, d);

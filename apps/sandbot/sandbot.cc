@@ -112,6 +112,7 @@ mjModel* Compile(const Setup& setup, double phi, const app::Config& extra) {
   sandbot::Robot robot;
   if (!sandbot::FindRobot(m, &robot, &error)) app::Die(setup.scene.label + ": " + error);
   if (setup.timestep > 0) m->opt.timestep = setup.timestep;
+  app::CheckTimestep(m, setup.scene.label);
   return m;
 }
 

@@ -222,8 +222,9 @@ SwimResult SwimModel(const mjModel* m, const SwimmerParams& p, const SwimSetting
     r.joint_amplitude = std::max(r.joint_amplitude, 2 * w.theta0 * std::sin(kPi * l / w.lambda_s));
   }
   const double period = 1 / p.frequency;
-  const long start = std::lround(s.startup_cycles * period / m->opt.timestep);
-  const long steps = start + std::lround(s.measure_cycles * period / m->opt.timestep);
+  const long start = app::StepCount(s.startup_cycles * period, m->opt.timestep, "the startup");
+  const long steps =
+      start + app::StepCount(s.measure_cycles * period, m->opt.timestep, "the measurement");
   const long every =
       s.sample_every > 0 ? std::max(1L, std::lround(s.sample_every / m->opt.timestep)) : 0;
   mj_forward(m, d);

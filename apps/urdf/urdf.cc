@@ -210,6 +210,7 @@ int Main(int argc, char** argv) {
     }
     o.floor_depth = ParseNumber("floor-depth", last("floor-depth", "0.3"));
     o.timestep = ParseNumber("timestep", last("timestep", "0.001"));
+    if (!(o.timestep > 0)) Fail("--timestep must be a time step > 0 s");
     const double steps = ParseNumber("check-steps", last("check-steps", "200"));
     if (!(steps >= 1) || steps != std::floor(steps))
       Fail("--check-steps must be a whole number >= 1");
