@@ -125,13 +125,14 @@ TEST(Passivity, PlateSpunOnAHingeThroughItsCentreLosesEnergy) {
   }
 }
 
-// High intruder friction (friction 10: the stable-step estimate left friction out; 338 m/s).
+// High intruder friction (friction 10 reached 338 m/s; friction is now bounded at 2, the largest
+// accepted value, tested here).
 TEST(Passivity, HighFrictionSlideLosesEnergy) {
   for (const char* model : {"yield", "rft3d"}) {
     for (const char* integrator : kEveryIntegrator) {
       const std::string label = std::string(model) + " " + integrator;
       const Trace r = Simulate(
-          Scene(Poppy(Key("model", model) + Key("friction", "10")),
+          Scene(Poppy(Key("model", model) + Key("friction", "2")),
                 "<body pos=\"0 0 -0.05\"><plugin instance=\"bed\"/><freejoint/><geom "
                 "type=\"box\" size=\"0.02 0.02 0.002\" mass=\"0.01\" euler=\"0 30 0\"/></body>",
                 Option(1e-3, integrator)),

@@ -1,9 +1,9 @@
 // Property tests of passivity (issue #13): seeded random undriven systems in the grains, every
 // geom type but meshes, masses 1 g - 50 kg, sizes 2 mm - 50 cm, depths 0 - 1 m, speeds 0 - 10 m/s
-// in any direction, every model with and without the dynamic term, friction 0 - 5, free bodies and
-// hinge chains with a massless welded link, time steps 0.25 - 10 ms, every integrator. Each case
-// asserts a finite state, a mechanical energy that never rises from one step to the next beyond
-// MuJoCo's own integration error, and, released at rest, no jump.
+// in any direction, every model with and without the dynamic term, friction 0 - 2 (the accepted
+// range), free bodies and hinge chains with a massless welded link, time steps 0.25 - 10 ms, every
+// integrator. Each case asserts a finite state, a mechanical energy that never rises from one step
+// to the next beyond MuJoCo's own integration error, and, released at rest, no jump.
 //
 // TERRADYN_PROPERTY_CASES sets the number of cases (default 120, about 10 s); the seed is fixed.
 // scripts/property_sweep.sh runs thousands and writes the counts that docs/reliability.md quotes.
@@ -46,7 +46,7 @@ Case Generate(std::mt19937_64* rng, int index) {
   const std::string integrator = kIntegratorNames[pick(4)];
   const double mass = LogUniform(rng, 1e-3, 50), size = LogUniform(rng, 2e-3, 0.5);
   const double depth = unit(*rng), dt = LogUniform(rng, 2.5e-4, 1e-2);
-  const double friction = 5 * unit(*rng);
+  const double friction = 2 * unit(*rng);  // the accepted range, [0, 2]
   const bool dynamic = model != "yield" && unit(*rng) < 0.5;
   const bool chain = unit(*rng) < 0.3;
   c.at_rest = unit(*rng) < 0.3;

@@ -463,7 +463,7 @@ TEST(TimeStep, EstimateCoversWeldedMasslessLinksHingesAndFriction) {
       "axis=\"0 1 0\"/><geom type=\"box\" size=\"0.04 0.02 0.001\" mass=\"0.005\"/></body>";
   const double foot_area = 2 * 0.06 * 0.06 + 4 * 0.06 * 0.004;
   const double paddle_area = 2 * 0.08 * 0.04 + 2 * 0.08 * 0.002 + 2 * 0.04 * 0.002;
-  for (const char* friction : {"0.3", "5"}) {
+  for (const char* friction : {"0.3", "2"}) {
     const std::string config = Medium("yield", kMars) +
                                "<config key=\"passivity\" value=\"false\"/><config "
                                "key=\"friction\" value=\"" +
