@@ -82,8 +82,8 @@ long long MemoryCells(const ConfigReader& r) {
   MemoryParams p;
   double cell = kDefaultMemoryCell;
   if (!ParseExtent(r.Text("memory_extent"), &p)) return 0;
-  if (r.Has("memory_cell") &&
-      (!ParseNumber(r.Text("memory_cell"), &cell) || !(cell > 0) || !(cell <= kMaxMemoryCell))) {
+  if (r.Has("memory_cell") && (!ParseNumber(r.Text("memory_cell"), &cell) ||
+                               !(cell >= kMinMemoryCell) || !(cell <= kMaxMemoryCell))) {
     return 0;
   }
   const long long n = MediumMemory::CellsAlong(p.x_min, p.x_max, cell) *
@@ -111,8 +111,10 @@ bool ReadMemoryConfig(ConfigReader* r, MemoryConfig* out) {
     const std::string extent = r->Text("memory_extent");
     if (extent.empty()) return r->Fail("memory_extent", "", ExtentAccepted(), "missing");
     if (!ParseExtent(extent, &p)) return r->Fail("memory_extent", extent, ExtentAccepted());
-    if (!r->Number("memory_cell", kDefaultMemoryCell, {0, kMaxMemoryCell, true},
-                   "a length > 0 and <= " + FormatNumber(kMaxMemoryCell) + " in m", &p.cell)) {
+    if (!r->Number("memory_cell", kDefaultMemoryCell, {kMinMemoryCell, kMaxMemoryCell},
+                   "a length > 0 (at least " + FormatNumber(kMinMemoryCell) +
+                       ") and <= " + FormatNumber(kMaxMemoryCell) + " in m",
+                   &p.cell)) {
       return false;
     }
     const long long cells = MediumMemory::CellsAlong(p.x_min, p.x_max, p.cell) *

@@ -40,8 +40,11 @@ inline constexpr double kDefaultDilatancyPeriod = 1;      // displacement per de
 // Refuse memory grids with more cells than this (state size).
 inline constexpr long long kMaxMemoryCells = 4000000;
 // Upper bounds of the keys (README, "Config keys"); memory_extent lies within kMaxCoordinate.
-// memory_cell: as element_size's bound, larger than any scene's intruders.
-inline constexpr double kMaxMemoryCell = 10;  // m
+// memory_cell: as element_size's bound, larger than any scene's intruders; and at least a
+// micrometre, below any grain (the finest powders are ~10 um), so that a cell's area (cell^2,
+// the deposits' denominator) stays a normal number.
+inline constexpr double kMinMemoryCell = 1e-6;  // m
+inline constexpr double kMaxMemoryCell = 10;    // m
 // memory_gain: at 1000 a sweep of a thousandth of a cell's grains loosens it fully (D is capped
 // at 1), so every touch already does; more changes nothing.
 inline constexpr double kMaxMemoryGain = 1000;

@@ -326,10 +326,16 @@ std::vector<BadCase> Cases() {
        {"'memory_extent'", "'-1e300 1e300 -1 1'", "within +-1e+06"}},
       {"memory_cells_saturate",
        Config(key("phi", "0.6") + key("memory", "true") +
-                  key("memory_extent", "-1e6 1e6 -1e6 1e6") + key("memory_cell", "1e-300"),
+                  key("memory_extent", "-1e6 1e6 -1e6 1e6") + key("memory_cell", "1e-6"),
               "poppy_seeds"),
        kPlate,
-       {"'memory_cell'", "'1e-300'", "too fine", "at most 4000000 cells"}},
+       {"'memory_cell'", "'1e-6'", "too fine", "at most 4000000 cells"}},
+      {"memory_cell_below_a_micrometre",
+       Config(key("phi", "0.6") + key("memory", "true") +
+                  key("memory_extent", "0 1e-300 0 1e-300") + key("memory_cell", "1e-300"),
+              "poppy_seeds"),
+       kPlate,
+       {"'memory_cell'", "'1e-300'", "out of range", "at least 1e-06"}},
       {"memory_cell_too_large",
        Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1 1 -1 1") +
                   key("memory_cell", "100"),
