@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # The passivity property tests with thousands of cases (the test command runs 120): prints the
 # failures and writes results/reliability/property.csv (cases, failed, at rest, chains), which
-# docs/reliability.md quotes. Usage: scripts/property_sweep.sh [cases] (default 2000; about 20 s).
+# docs/reliability.md quotes. Usage: scripts/property_sweep.sh [cases] (default 5000; about a minute).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${TERRADYN_BUILD_DIR:-$ROOT/build}"
 "$ROOT/scripts/setup.sh"
-CASES="${1:-2000}"
+CASES="${1:-5000}"
 mkdir -p "$ROOT/results/reliability"
 LOG="$ROOT/results/reliability/property.log"
 echo "[terradyn property] $CASES cases"

@@ -27,6 +27,10 @@
 #ifndef TERRADYN_PLUGIN_CORE_PASSIVITY_H_
 #define TERRADYN_PLUGIN_CORE_PASSIVITY_H_
 
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
 namespace terradyn {
 
 // The largest share s in [0, 1] of a generalized force Q that the step may apply: power =
@@ -37,6 +41,23 @@ inline double StopScale(double power, double rate, double dt) {
   if (!(power < 0)) return 0;
   const double s = -power / (dt * rate);
   return s < 1 ? s : 1;
+}
+
+// A step that turns a body by more than this (rad) cannot resolve the law's dependence on the
+// direction of each element's motion, and MuJoCo's explicit integration of fast rotation gains
+// energy [assumed; chosen on the property sweep: with 0.5 rad, 19 of 2000 cases still gained up
+// to 1e-3 of their energy, with 0.1 rad 3 of 5000 gain up to 5e-6: docs/reliability.md].
+inline constexpr double kMaxTurnPerStep = 0.1;
+
+// The largest share s in [0, 1] for which |spin + s turn| <= max(limit, |spin|): an angular
+// velocity spin (rad/s) changed by s turn may not exceed `limit` unless it already does.
+inline double TurnScale(const Eigen::Vector3d& spin, const Eigen::Vector3d& turn, double limit) {
+  const double bound = std::max(limit, spin.norm());
+  const double a = turn.squaredNorm(), b = spin.dot(turn), c = spin.squaredNorm() - bound * bound;
+  if (!(a > 0) || (spin + turn).norm() <= bound) return 1;
+  // a s^2 + 2 b s + c = 0 at the largest s (c <= 0, so the root is real and >= 0).
+  const double s = (-b + std::sqrt(std::max(0.0, b * b - a * c))) / a;
+  return std::clamp(s, 0.0, 1.0);
 }
 
 }  // namespace terradyn

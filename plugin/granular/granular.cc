@@ -843,7 +843,24 @@ void Granular::LimitImpulses(const mjModel* m, mjData* d) {
       mju_addTo(q, body_qfrc_.data() + other * n, nv);
       mju_addTo(y, body_response_.data() + other * n, nv);
     }
-    const double share = StopScale(mju_dot(predicted_.data(), q, nv), mju_dot(y, q, nv), dt);
+    double share = StopScale(mju_dot(predicted_.data(), q, nv), mju_dot(y, q, nv), dt);
+    // The rule bounds the tree's power, not where its energy goes: a torque on a tiny inertia can
+    // spin a body up from its translation beyond what a step resolves (a 5 g, 2 mm box at 3.5 ms
+    // went from 35 to 4000 rad/s and MuJoCo's explicit rotation blew up). The grains may
+    // therefore not turn any tagged body of the tree faster than kMaxTurnPerStep per step (or
+    // than it already turns).
+    for (size_t other = slot; other < bodies_.size() && share > 0; ++other) {
+      if (!body_active_[other] || !body_free_[other] || m->body_treeid[bodies_[other]] != tree) {
+        continue;
+      }
+      mj_jacBodyCom(m, d, nullptr, jacobian_.data(), bodies_[other]);
+      Eigen::Vector3d spin, turn;  // the predicted angular velocity, its change per unit share
+      for (int k = 0; k < 3; ++k) {
+        spin[k] = mju_dot(jacobian_.data() + k * nv, predicted_.data(), nv);
+        turn[k] = dt * mju_dot(jacobian_.data() + k * nv, y, nv);
+      }
+      share = std::min(share, TurnScale(spin, turn, kMaxTurnPerStep / dt));
+    }
     for (size_t other = slot; other < bodies_.size(); ++other) {
       if (body_active_[other] && body_free_[other] && m->body_treeid[bodies_[other]] == tree) {
         body_scale_[other] = share;
