@@ -204,19 +204,27 @@ int Demo(const Setup& s, std::vector<double> phis, const std::vector<double>& om
     std::printf("  a walk went non-finite (NaN or Inf)\n");
     return 1;
   }
-  const double ratio = r[1].speed / r[0].speed;
-  std::printf("  speed ratio phi %.3f / phi %.3f: %.2f\n", phis[1], phis[0], ratio);
+  // The ratio means something only while the loose walk goes forward (with memory it stalls, at
+  // about zero speed of either sign); faster means a larger speed either way.
+  const bool faster = r[1].speed > r[0].speed;
+  if (r[0].speed > 0) {
+    std::printf("  speed ratio phi %.3f / phi %.3f: %.2f\n", phis[1], phis[0],
+                r[1].speed / r[0].speed);
+  } else {
+    std::printf("  speed ratio phi %.3f / phi %.3f: none (the loose walk makes no headway)\n",
+                phis[1], phis[0]);
+  }
   const bool memory = s.MemoryOn();
   std::printf(
       "\nSeed paper, Fig. 2B (Li et al. 2009): faster on more closely packed seeds (here: %s);\n"
       "about 10x between phi 0.600 and 0.633 at 16 rad/s, and a collapse to ~1 cm/s on loose\n"
       "seeds at high omega (legs re-entering disturbed grains). %s\nWrote %s/demo.csv\n",
-      ratio > 1 ? "yes" : "NO",
+      faster ? "yes" : "NO",
       memory ? "Medium memory is on here;\nits fitted keys and the full sweep: docs/results.md."
              : "Plain RFT has no memory\nof disturbed grains, so no collapse here (--memory on "
                "adds it): see docs/results.md.",
       s.out.c_str());
-  return ratio > 1 ? 0 : 1;
+  return faster ? 0 : 1;
 }
 
 // --sweep --------------------------------------------------------------------------------------
