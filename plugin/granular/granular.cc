@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -779,14 +780,15 @@ void Granular::LimitImpulses(const mjModel* m, mjData* d) {
   using MatrixMap = Eigen::Map<Eigen::Matrix<mjtNum, Eigen::Dynamic, Eigen::Dynamic>>;
   using VectorMap = Eigen::Map<Eigen::Matrix<mjtNum, Eigen::Dynamic, 1>>;
   MatrixMap h(step_matrix_.data(), nv, nv);
-  const bool implicit = StepMatrix(m, d, &h);
-  Eigen::LLT<Eigen::Ref<Eigen::Matrix<mjtNum, Eigen::Dynamic, Eigen::Dynamic>>> llt(h);
-  const bool factored = implicit && llt.info() == Eigen::Success;
+  // Factored in place (no allocation), only where the integrator's damping makes H differ from M.
+  std::optional<Eigen::LLT<Eigen::Ref<Eigen::Matrix<mjtNum, Eigen::Dynamic, Eigen::Dynamic>>>> llt;
+  if (StepMatrix(m, d, &h)) llt.emplace(h);
+  const bool factored = llt && llt->info() == Eigen::Success;
   const auto solve = [&](mjtNum* x, const mjtNum* y) {
     if (factored) {
       mju_copy(x, y, nv);
       VectorMap v(x, nv);
-      llt.solveInPlace(v);
+      llt->solveInPlace(v);
     } else {
       mj_solveM(m, d, x, y, 1);
     }
