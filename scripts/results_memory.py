@@ -236,9 +236,12 @@ def sandbot_memory_section(results):
             a_, b_ = get.get((n, lo)), get.get((n, hi))
             if a_ is None or b_ is None:
                 continue
-            ratios[n] = b_ / a_ if a_ > 0 else float("inf")
+            # A ratio only where the loose walk goes forward (a stall at <= 0 has none).
+            if a_ > 0:
+                ratios[n] = b_ / a_
+            ratio_text = f"×{ratios[n]:.1f}" if n in ratios else "none (no headway)"
             lines.append(f"| `{n}` | {what[n]} | {100 * a_:.1f} | {100 * b_:.1f} | "
-                         f"×{ratios[n]:.1f} |")
+                         f"{ratio_text} |")
         collapsed = [n for n in names if (n, lo) in get and get[(n, lo)] < 0.05]
         lines += [
             "",

@@ -316,16 +316,24 @@ def sandbot_section(results):
             " | ratio |",
             "|---|---|" + "---|" * len(sp) + "---|",
         ]
-        ratios = []
+        ratios, stalled = [], []
         for n in names:
             vals = [get.get((n, p), float("nan")) for p in sp]
-            ratios.append(vals[-1] / vals[0])
+            # A ratio only where the loose walk goes forward; otherwise the variant stalls.
+            if vals[0] > 0:
+                ratios.append(vals[-1] / vals[0])
+                ratio_text = f"×{vals[-1] / vals[0]:.2f}"
+            else:
+                stalled.append(n)
+                ratio_text = "none (no headway)"
             lines.append(f"| `{n}` | {what[n]} | " + " | ".join(f"{100 * x:.1f}" for x in vals) +
-                         f" | ×{vals[-1] / vals[0]:.2f} |")
+                         f" | {ratio_text} |")
+        stalled_text = (" (" + ", ".join(f"`{n}`" for n in stalled) +
+                        " makes no headway on the loose bed: no ratio)") if stalled else ""
         lines += [
             "",
-            f"Over every variant the ratio stays between ×{min(ratios):.2f} and "
-            f"×{max(ratios):.2f}:",
+            f"Over every variant that walks the ratio stays between ×{min(ratios):.2f} and "
+            f"×{max(ratios):.2f}{stalled_text}:",
             "the missing 10× is not an artefact of one assumption about the robot, of the force",
             "model (`yield`, `rft3d`), of the dynamic term, of the time step or of the",
             "regularization speed (the legs always move faster than it, so its value does not",
