@@ -15,7 +15,7 @@ TERRADYN_PROPERTY_CASES="$CASES" TERRADYN_PLUGIN="$BUILD/lib/libterradyn.so" \
 grep -E "energy rose|jumped|finite" "$LOG" | cut -c1-240 || true
 line=$(grep -E "^property cases" "$LOG")
 echo "$line"
-echo "cases,failed,at_rest,chains" > "$ROOT/results/reliability/property.csv"
-echo "$line" | sed -E 's/property cases ([0-9]+) \(at rest ([0-9]+), chains ([0-9]+)\): ([0-9]+) failed.*/\1,\4,\2,\3/' \
+echo "cases,failed,at_rest,chains,above_1e-6" > "$ROOT/results/reliability/property.csv"
+echo "$line" | sed -E 's/property cases ([0-9]+) \(at rest ([0-9]+), chains ([0-9]+)\): ([0-9]+) failed; ([0-9]+) rose.*/\1,\4,\2,\3,\5/' \
   >> "$ROOT/results/reliability/property.csv"
 echo "Wrote results/reliability/property.csv"
