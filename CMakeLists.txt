@@ -12,9 +12,21 @@ option(TERRADYN_WERROR "Treat compiler warnings as errors" OFF)
 option(TERRADYN_BUILD_TESTS "Build the tests" ON)
 option(TERRADYN_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 
+option(TERRADYN_SANITIZE "Build with AddressSanitizer (leak detection included) and UBSan" OFF)
+
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(TERRADYN_WERROR)
   add_compile_options(-Werror)
+endif()
+# Every report is fatal (-fno-sanitize-recover), so a test with one fails; debug info and frame
+# pointers for readable stacks. libmujoco itself is not instrumented, but ASan intercepts its
+# allocations, so its leaks are reported too. scripts/test.sh runs the C++ tests with it.
+if(TERRADYN_SANITIZE)
+  set(_sanitize -fsanitize=address,undefined -fno-sanitize-recover=all)
+  # GCC 12's instrumentation makes -Wmaybe-uninitialized fire inside libstdc++ (std::regex's
+  # std::function states): false positives; the -Werror build keeps checking the warning.
+  add_compile_options(${_sanitize} -fno-omit-frame-pointer -g -Wno-maybe-uninitialized)
+  add_link_options(${_sanitize})
 endif()
 
 # Everything lands in build/bin and build/lib; apps find the plugin as ../lib/libterradyn.so.

@@ -37,11 +37,13 @@ struct BadCase {
   std::vector<std::string> expect;  // substrings of the error, beyond the instance name
 };
 
-std::vector<BadCase> Cases() {
-  const std::string kv = "<config key=\"";
-  const auto key = [&](const std::string& k, const std::string& v) {
-    return kv + k + "\" value=\"" + v + "\"/>";
-  };
+// One <config> element.
+std::string Key(const std::string& k, const std::string& v) {
+  return "<config key=\"" + k + "\" value=\"" + v + "\"/>";
+}
+
+// The cases, in groups: one function of them all takes minutes to compile with the sanitizers.
+std::vector<BadCase> Cases1() {
   return {
       {"unknown_preset",
        Config("", "gravel"),
@@ -49,94 +51,104 @@ std::vector<BadCase> Cases() {
        {"'medium'", "'gravel'", "accepted", "poppy_seeds", "glass_beads_3mm"}},
       {"missing_medium", Config("", ""), kPlate, {"'medium'", "missing", "poppy_seeds"}},
       {"unknown_model",
-       Config(key("model", "dem")),
+       Config(Key("model", "dem")),
        kPlate,
        {"'model'", "'dem'", "yield, rft, rft3d"}},
       {"key_of_another_model",
-       Config(key("model", "rft") + key("alpha_p", "3e5")),
+       Config(Key("model", "rft") + Key("alpha_p", "3e5")),
        kPlate,
        {"'alpha_p'", "'3e5'", "not used by model 'rft'", "zeta"}},
       {"yield_refuses_rft_key",
-       Config(key("zeta", "3e5")),
+       Config(Key("zeta", "3e5")),
        kPlate,
        {"'zeta'", "not used by model 'yield'", "alpha_p"}},
       {"density_without_dynamic_term",
-       Config(key("model", "rft3d") + key("density", "1500")),
+       Config(Key("model", "rft3d") + Key("density", "1500")),
        kPlate,
        {"'density'", "'1500'", "dynamic_lambda > 0"}},
       {"negative_dynamic_lambda",
-       Config(key("model", "rft") + key("dynamic_lambda", "-1")),
+       Config(Key("model", "rft") + Key("dynamic_lambda", "-1")),
        kPlate,
        {"'dynamic_lambda'", "'-1'", ">= 0"}},
       {"critical_density_alone",
-       Config(key("model", "rft3d") + key("critical_density", "638")),
+       Config(Key("model", "rft3d") + Key("critical_density", "638")),
        kPlate,
        {"'critical_density'", "'638'", "together"}},
       {"internal_friction_out_of_range",
-       Config(key("model", "rft3d") + key("critical_density", "638") +
-              key("internal_friction", "5")),
+       Config(Key("model", "rft3d") + Key("critical_density", "638") +
+              Key("internal_friction", "5")),
        kPlate,
        {"'internal_friction'", "'5'", "(0, 2]"}},
+  };
+}
+
+std::vector<BadCase> Cases2() {
+  return {
       {"static_support_not_boolean",
-       Config(key("static_support", "maybe")),
+       Config(Key("static_support", "maybe")),
        kPlate,
        {"'static_support'", "'maybe'", "true or false"}},
       {"negative_yield_displacement",
-       Config(key("yield_displacement", "-1e-4")),
+       Config(Key("yield_displacement", "-1e-4")),
        kPlate,
        {"'yield_displacement'", "'-1e-4'", "> 0"}},
       {"yield_displacement_without_support",
-       Config(key("static_support", "false") + key("yield_displacement", "1e-4")),
+       Config(Key("static_support", "false") + Key("yield_displacement", "1e-4")),
        kPlate,
        {"'yield_displacement'", "static_support true"}},
       {"unparsable_zeta",
-       Config(key("model", "rft") + key("zeta", "1e5N")),
+       Config(Key("model", "rft") + Key("zeta", "1e5N")),
        kPlate,
        {"'zeta'", "'1e5N'", "not a number"}},
       {"unparsable_phi",
-       Config(key("phi", "0.6x"), "poppy_seeds"),
+       Config(Key("phi", "0.6x"), "poppy_seeds"),
        kPlate,
        {"'phi'", "'0.6x'", "not a number", "[0.58, 0.64]"}},
       {"phi_out_of_range",
-       Config(key("phi", "0.70"), "poppy_seeds"),
+       Config(Key("phi", "0.70"), "poppy_seeds"),
        kPlate,
        {"'phi'", "'0.70'", "out of range", "[0.58, 0.64]"}},
       {"phi_missing", Config("", "poppy_seeds"), kPlate, {"'phi'", "missing", "[0.58, 0.64]"}},
       {"phi_for_fixed_medium",
-       Config(key("phi", "0.6"), "glass_beads_3mm"),
+       Config(Key("phi", "0.6"), "glass_beads_3mm"),
        kPlate,
        {"'phi'", "'0.6'", "not used", "poppy_seeds"}},
       {"negative_element_size",
-       Config(key("element_size", "-0.01")),
+       Config(Key("element_size", "-0.01")),
        kPlate,
        {"'element_size'", "'-0.01'", "out of range", "> 0"}},
       {"element_size_too_fine",
-       Config(key("element_size", "1e-5")),
+       Config(Key("element_size", "1e-5")),
        kPlate,
        {"'element_size'", "'1e-5'", "too fine"}},
       {"zero_regularization_speed",
-       Config(key("regularization_speed", "0")),
+       Config(Key("regularization_speed", "0")),
        kPlate,
        {"'regularization_speed'", "'0'", "> 0"}},
       {"nan_alpha_p",
-       Config(key("alpha_p", "nan")),
+       Config(Key("alpha_p", "nan")),
        kPlate,
        {"'alpha_p'", "'nan'", "not a number"}},
-      {"negative_alpha_d", Config(key("alpha_d", "-3")), kPlate, {"'alpha_d'", "'-3'", "> 0"}},
+      {"negative_alpha_d", Config(Key("alpha_d", "-3")), kPlate, {"'alpha_d'", "'-3'", "> 0"}},
       {"negative_friction",
-       Config(key("friction", "-0.1")),
+       Config(Key("friction", "-0.1")),
        kPlate,
        {"'friction'", "'-0.1'", ">= 0"}},
+  };
+}
+
+std::vector<BadCase> Cases3() {
+  return {
       {"unknown_geom",
-       Config(key("geoms", "plate nosuchgeom")),
+       Config(Key("geoms", "plate nosuchgeom")),
        kPlate,
        {"'geoms'", "'nosuchgeom'", "not a geom"}},
       {"unknown_body",
-       Config(key("bodies", "ghost")),
+       Config(Key("bodies", "ghost")),
        kPlate,
        {"'bodies'", "'ghost'", "not a body"}},
       {"tagged_plane",
-       Config(key("geoms", "bed")),
+       Config(Key("geoms", "bed")),
        kPlate,
        {"geom 'bed'", "plane", "accepted types"}},
       {"missing_surface", Config("", "poppy_seeds_loose", ""), kPlate, {"'surface'", "missing"}},
@@ -167,137 +179,157 @@ std::vector<BadCase> Cases() {
        R"(<body name="plate" pos="0 0 0.1"><joint type="slide" axis="0 0 1"/>
             <geom type="box" size="0.02 0.02 0.002" mass="0.1"/></body>)",
        {"no geom is tagged", "<plugin instance=\"bed\"/>"}},
+  };
+}
+
+std::vector<BadCase> Cases4() {
+  return {
       // Medium memory and dilatancy (memory_config.cc).
       {"memory_not_boolean",
-       Config(key("phi", "0.6") + key("memory", "yes"), "poppy_seeds"),
+       Config(Key("phi", "0.6") + Key("memory", "yes"), "poppy_seeds"),
        kPlate,
        {"'memory'", "'yes'", "true or false"}},
       {"memory_extent_missing",
-       Config(key("phi", "0.6") + key("memory", "true"), "poppy_seeds"),
+       Config(Key("phi", "0.6") + Key("memory", "true"), "poppy_seeds"),
        kPlate,
        {"'memory_extent'", "missing", "x_min x_max y_min y_max"}},
       {"memory_extent_three_numbers",
-       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "0 1 2"),
+       Config(Key("phi", "0.6") + Key("memory", "true") + Key("memory_extent", "0 1 2"),
               "poppy_seeds"),
        kPlate,
        {"'memory_extent'", "'0 1 2'", "four numbers"}},
       {"memory_extent_reversed",
-       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "1 0 -1 1"),
+       Config(Key("phi", "0.6") + Key("memory", "true") + Key("memory_extent", "1 0 -1 1"),
               "poppy_seeds"),
        kPlate,
        {"'memory_extent'", "'1 0 -1 1'", "x_max > x_min"}},
       {"negative_memory_cell",
-       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1 1 -1 1") +
-                  key("memory_cell", "-0.01"),
+       Config(Key("phi", "0.6") + Key("memory", "true") + Key("memory_extent", "-1 1 -1 1") +
+                  Key("memory_cell", "-0.01"),
               "poppy_seeds"),
        kPlate,
        {"'memory_cell'", "'-0.01'", "> 0"}},
       {"memory_cell_too_fine",
-       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1 1 -1 1") +
-                  key("memory_cell", "1e-4"),
+       Config(Key("phi", "0.6") + Key("memory", "true") + Key("memory_extent", "-1 1 -1 1") +
+                  Key("memory_cell", "1e-4"),
               "poppy_seeds"),
        kPlate,
        {"'memory_cell'", "'1e-4'", "too fine"}},
       {"memory_loosening_above_phi",
-       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1 1 -1 1") +
-                  key("memory_loosening", "0.7"),
+       Config(Key("phi", "0.6") + Key("memory", "true") + Key("memory_extent", "-1 1 -1 1") +
+                  Key("memory_loosening", "0.7"),
               "poppy_seeds"),
        kPlate,
        {"'memory_loosening'", "'0.7'", "out of range", "at most the bed's phi"}},
       {"zero_memory_gain",
-       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1 1 -1 1") +
-                  key("memory_gain", "0"),
+       Config(Key("phi", "0.6") + Key("memory", "true") + Key("memory_extent", "-1 1 -1 1") +
+                  Key("memory_gain", "0"),
               "poppy_seeds"),
        kPlate,
        {"'memory_gain'", "'0'", "> 0"}},
       {"negative_memory_relax_time",
-       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1 1 -1 1") +
-                  key("memory_relax_time", "-1"),
+       Config(Key("phi", "0.6") + Key("memory", "true") + Key("memory_extent", "-1 1 -1 1") +
+                  Key("memory_relax_time", "-1"),
               "poppy_seeds"),
        kPlate,
        {"'memory_relax_time'", "'-1'", "a time > 0"}},
       {"negative_memory_hold",
-       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1 1 -1 1") +
-                  key("memory_hold", "-0.1"),
+       Config(Key("phi", "0.6") + Key("memory", "true") + Key("memory_extent", "-1 1 -1 1") +
+                  Key("memory_hold", "-0.1"),
               "poppy_seeds"),
        kPlate,
        {"'memory_hold'", "'-0.1'", ">= 0"}},
       {"unparsable_memory_spread",
-       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1 1 -1 1") +
-                  key("memory_spread", "one"),
+       Config(Key("phi", "0.6") + Key("memory", "true") + Key("memory_extent", "-1 1 -1 1") +
+                  Key("memory_spread", "one"),
               "poppy_seeds"),
        kPlate,
        {"'memory_spread'", "'one'", "not a number"}},
       {"memory_key_without_memory",
-       Config(key("phi", "0.6") + key("memory_cell", "0.01"), "poppy_seeds"),
+       Config(Key("phi", "0.6") + Key("memory_cell", "0.01"), "poppy_seeds"),
        kPlate,
        {"'memory_cell'", "memory true", "not used"}},
       {"memory_on_one_state_medium",
-       Config(key("memory", "true") + key("memory_extent", "-1 1 -1 1")),
+       Config(Key("memory", "true") + Key("memory_extent", "-1 1 -1 1")),
        kPlate,
        {"'memory'", "depend on phi", "poppy_seeds_loose", "one packing state"}},
+  };
+}
+
+std::vector<BadCase> Cases5() {
+  return {
       {"dilatancy_not_boolean",
-       Config(key("phi", "0.6") + key("dilatancy", "1"), "poppy_seeds"),
+       Config(Key("phi", "0.6") + Key("dilatancy", "1"), "poppy_seeds"),
        kPlate,
        {"'dilatancy'", "'1'", "true or false"}},
       {"critical_phi_out_of_range",
-       Config(key("phi", "0.6") + key("dilatancy", "true") + key("critical_phi", "1.5"),
+       Config(Key("phi", "0.6") + Key("dilatancy", "true") + Key("critical_phi", "1.5"),
               "poppy_seeds"),
        kPlate,
        {"'critical_phi'", "'1.5'", "(0, 1)"}},
       {"negative_dilatancy_amplitude",
-       Config(key("phi", "0.6") + key("dilatancy", "true") + key("dilatancy_amplitude", "-2"),
+       Config(Key("phi", "0.6") + Key("dilatancy", "true") + Key("dilatancy_amplitude", "-2"),
               "poppy_seeds"),
        kPlate,
        {"'dilatancy_amplitude'", "'-2'", ">= 0"}},
       {"zero_dilatancy_period",
-       Config(key("phi", "0.6") + key("dilatancy", "true") + key("dilatancy_period", "0"),
+       Config(Key("phi", "0.6") + Key("dilatancy", "true") + Key("dilatancy_period", "0"),
               "poppy_seeds"),
        kPlate,
        {"'dilatancy_period'", "'0'", "> 0"}},
       {"dilatancy_key_without_dilatancy",
-       Config(key("phi", "0.6") + key("critical_phi", "0.6"), "poppy_seeds"),
+       Config(Key("phi", "0.6") + Key("critical_phi", "0.6"), "poppy_seeds"),
        kPlate,
        {"'critical_phi'", "dilatancy true", "not used"}},
+  };
+}
+
+std::vector<BadCase> Cases6() {
+  return {
       // Upper bounds (issue #13): every numeric key has one; overflow in derived quantities is
       // refused. On 755d169 each of these loaded (alpha_d 1e308 gave NaN forces on the first
       // step; the memory grids overflowed their cell count; critical_phi 1 was accepted).
       {"alpha_d_overflows",
-       Config(key("alpha_d", "1e308")),
+       Config(Key("alpha_d", "1e308")),
        kPlate,
        {"'alpha_d'", "'1e308'", "out of range", "<= 1e+10"}},
-      {"alpha_p_too_large", Config(key("alpha_p", "2e10")), kPlate, {"'alpha_p'", "<= 1e+10"}},
-      {"alpha_up_too_large", Config(key("alpha_up", "1e300")), kPlate, {"'alpha_up'", "<= 1e+10"}},
-      {"friction_too_large", Config(key("friction", "2.5")), kPlate, {"'friction'", "<= 2"}},
+      {"alpha_p_too_large", Config(Key("alpha_p", "2e10")), kPlate, {"'alpha_p'", "<= 1e+10"}},
+      {"alpha_up_too_large", Config(Key("alpha_up", "1e300")), kPlate, {"'alpha_up'", "<= 1e+10"}},
+      {"friction_too_large", Config(Key("friction", "2.5")), kPlate, {"'friction'", "<= 2"}},
       {"zeta_too_large",
-       Config(key("model", "rft") + key("zeta", "1e11")),
+       Config(Key("model", "rft") + Key("zeta", "1e11")),
        kPlate,
        {"'zeta'", "'1e11'", "<= 1e+10"}},
       {"density_too_large",
-       Config(key("model", "rft") + key("dynamic_lambda", "1") + key("density", "1e300")),
+       Config(Key("model", "rft") + Key("dynamic_lambda", "1") + Key("density", "1e300")),
        kPlate,
        {"'density'", "'1e300'", "out of range", "<= 30000"}},
       {"dynamic_lambda_too_large",
-       Config(key("model", "rft3d") + key("dynamic_lambda", "1e300")),
+       Config(Key("model", "rft3d") + Key("dynamic_lambda", "1e300")),
        kPlate,
        {"'dynamic_lambda'", "'1e300'", "<= 100"}},
       {"critical_density_too_large",
-       Config(key("model", "rft3d") + key("critical_density", "1e5") +
-              key("internal_friction", "0.45")),
+       Config(Key("model", "rft3d") + Key("critical_density", "1e5") +
+              Key("internal_friction", "0.45")),
        kPlate,
        {"'critical_density'", "'1e5'", "<= 30000"}},
       {"regularization_speed_too_large",
-       Config(key("regularization_speed", "2")),
+       Config(Key("regularization_speed", "2")),
        kPlate,
        {"'regularization_speed'", "'2'", "<= 1"}},
       {"yield_displacement_too_large",
-       Config(key("yield_displacement", "0.1")),
+       Config(Key("yield_displacement", "0.1")),
        kPlate,
        {"'yield_displacement'", "'0.1'", "<= 0.01"}},
       {"element_size_too_large",
-       Config(key("element_size", "1e300")),
+       Config(Key("element_size", "1e300")),
        kPlate,
        {"'element_size'", "'1e300'", "<= 10"}},
+  };
+}
+
+std::vector<BadCase> Cases7() {
+  return {
       {"surface_too_far",
        Config("", "poppy_seeds_loose", "1e300"),
        kPlate,
@@ -309,91 +341,105 @@ std::vector<BadCase> Cases() {
                     conaffinity="0"/>)",
        {"'surface'", "'far'", "a plane at height -1e+07", "within +-1e+06 m"}},
       {"tagged_geom_too_large",
-       Config(key("geoms", "huge")),
+       Config(Key("geoms", "huge")),
        std::string(kPlate) + R"(<body name="big"><joint type="slide" axis="0 0 1"/>
             <geom name="huge" type="sphere" size="1e7" contype="0" conaffinity="0"/></body>)",
        {"geom 'huge'", "a size of 1e+07", "within 1e+06 m"}},
       {"memory_extent_cell_count_overflows",
-       Config(key("phi", "0.6") + key("memory", "true") +
-                  key("memory_extent", "0 4294967296 0 4294967296"),
+       Config(Key("phi", "0.6") + Key("memory", "true") +
+                  Key("memory_extent", "0 4294967296 0 4294967296"),
               "poppy_seeds"),
        kPlate,
        {"'memory_extent'", "'0 4294967296 0 4294967296'", "within +-1e+06"}},
       {"memory_extent_huge",
-       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1e300 1e300 -1 1"),
+       Config(Key("phi", "0.6") + Key("memory", "true") + Key("memory_extent", "-1e300 1e300 -1 1"),
               "poppy_seeds"),
        kPlate,
        {"'memory_extent'", "'-1e300 1e300 -1 1'", "within +-1e+06"}},
       {"memory_cells_saturate",
-       Config(key("phi", "0.6") + key("memory", "true") +
-                  key("memory_extent", "-1e6 1e6 -1e6 1e6") + key("memory_cell", "1e-6"),
+       Config(Key("phi", "0.6") + Key("memory", "true") +
+                  Key("memory_extent", "-1e6 1e6 -1e6 1e6") + Key("memory_cell", "1e-6"),
               "poppy_seeds"),
        kPlate,
        {"'memory_cell'", "'1e-6'", "too fine", "at most 4000000 cells"}},
       {"memory_cell_below_a_micrometre",
-       Config(key("phi", "0.6") + key("memory", "true") +
-                  key("memory_extent", "0 1e-300 0 1e-300") + key("memory_cell", "1e-300"),
+       Config(Key("phi", "0.6") + Key("memory", "true") +
+                  Key("memory_extent", "0 1e-300 0 1e-300") + Key("memory_cell", "1e-300"),
               "poppy_seeds"),
        kPlate,
        {"'memory_cell'", "'1e-300'", "out of range", "at least 1e-06"}},
       {"memory_cell_too_large",
-       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1 1 -1 1") +
-                  key("memory_cell", "100"),
+       Config(Key("phi", "0.6") + Key("memory", "true") + Key("memory_extent", "-1 1 -1 1") +
+                  Key("memory_cell", "100"),
               "poppy_seeds"),
        kPlate,
        {"'memory_cell'", "'100'", "<= 10"}},
+  };
+}
+
+std::vector<BadCase> Cases8() {
+  return {
       {"memory_gain_too_large",
-       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1 1 -1 1") +
-                  key("memory_gain", "1e300"),
+       Config(Key("phi", "0.6") + Key("memory", "true") + Key("memory_extent", "-1 1 -1 1") +
+                  Key("memory_gain", "1e300"),
               "poppy_seeds"),
        kPlate,
        {"'memory_gain'", "<= 1000"}},
       {"memory_relax_time_too_large",
-       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1 1 -1 1") +
-                  key("memory_relax_time", "1e7"),
+       Config(Key("phi", "0.6") + Key("memory", "true") + Key("memory_extent", "-1 1 -1 1") +
+                  Key("memory_relax_time", "1e7"),
               "poppy_seeds"),
        kPlate,
        {"'memory_relax_time'", "<= 1e+06"}},
       {"memory_hold_too_large",
-       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1 1 -1 1") +
-                  key("memory_hold", "1e7"),
+       Config(Key("phi", "0.6") + Key("memory", "true") + Key("memory_extent", "-1 1 -1 1") +
+                  Key("memory_hold", "1e7"),
               "poppy_seeds"),
        kPlate,
        {"'memory_hold'", "<= 1e+06"}},
       {"memory_spread_too_large",
-       Config(key("phi", "0.6") + key("memory", "true") + key("memory_extent", "-1 1 -1 1") +
-                  key("memory_spread", "1000"),
+       Config(Key("phi", "0.6") + Key("memory", "true") + Key("memory_extent", "-1 1 -1 1") +
+                  Key("memory_spread", "1000"),
               "poppy_seeds"),
        kPlate,
        {"'memory_spread'", "<= 100"}},
       {"critical_phi_one",
-       Config(key("phi", "0.6") + key("dilatancy", "true") + key("critical_phi", "1"),
+       Config(Key("phi", "0.6") + Key("dilatancy", "true") + Key("critical_phi", "1"),
               "poppy_seeds"),
        kPlate,
        {"'critical_phi'", "'1'", "out of range", "(0, 1)"}},
       {"dilatancy_amplitude_too_large",
-       Config(key("phi", "0.6") + key("dilatancy", "true") + key("dilatancy_amplitude", "1e4"),
+       Config(Key("phi", "0.6") + Key("dilatancy", "true") + Key("dilatancy_amplitude", "1e4"),
               "poppy_seeds"),
        kPlate,
        {"'dilatancy_amplitude'", "<= 1000"}},
       {"dilatancy_period_too_large",
-       Config(key("phi", "0.6") + key("dilatancy", "true") + key("dilatancy_period", "1e4"),
+       Config(Key("phi", "0.6") + Key("dilatancy", "true") + Key("dilatancy_period", "1e4"),
               "poppy_seeds"),
        kPlate,
        {"'dilatancy_period'", "<= 1000"}},
       {"draw_stress_max_too_large",
-       Config(key("draw_stress_max", "1e300")),
+       Config(Key("draw_stress_max", "1e300")),
        kPlate,
        {"'draw_stress_max'", "<= 1e+11"}},
       {"draw_arrow_length_too_large",
-       Config(key("draw_arrow_length", "100")),
+       Config(Key("draw_arrow_length", "100")),
        kPlate,
        {"'draw_arrow_length'", "<= 10"}},
       {"dilatancy_on_one_state_medium",
-       Config(key("dilatancy", "true")),
+       Config(Key("dilatancy", "true")),
        kPlate,
        {"'dilatancy'", "depend on phi", "one packing state"}},
   };
+}
+
+std::vector<BadCase> Cases() {
+  std::vector<BadCase> all;
+  for (auto group : {Cases1, Cases2, Cases3, Cases4, Cases5, Cases6, Cases7, Cases8}) {
+    std::vector<BadCase> cases = group();
+    all.insert(all.end(), cases.begin(), cases.end());
+  }
+  return all;
 }
 
 // A plane on a moving body is refused by MuJoCo itself ("plane only allowed in static bodies");
@@ -524,6 +570,14 @@ long long ResidentBytes() {
 
 // Growth of the resident memory over `tries` calls of `load`, after 20 calls to warm up the
 // allocator and MuJoCo's caches.
+// AddressSanitizer holds freed memory in its quarantine, so the resident memory grows without a
+// leak: in that build LeakSanitizer checks the same loads instead (scripts/test.sh).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kResidentMemoryIsMeaningful = false;
+#else
+constexpr bool kResidentMemoryIsMeaningful = true;
+#endif
+
 template <typename Load>
 long long ResidentGrowth(int tries, const Load& load) {
   for (int i = 0; i < 20; ++i) load();
@@ -556,6 +610,7 @@ TEST(BadInputMemory, FailedLoadsFreeEverythingTheyBuilt) {
     mjModel* m = LoadXml(xml, nullptr);
     if (m) mj_deleteModel(m);
   });
+  if (!kResidentMemoryIsMeaningful) GTEST_SKIP() << "AddressSanitizer build: LeakSanitizer checks";
   EXPECT_LT(growth, kLeakBound) << "resident memory grew by " << growth << " bytes";
 }
 
@@ -570,6 +625,7 @@ TEST(BadInputMemory, LoadAndFreeCyclesDoNotLeak) {
     mj_deleteData(d);
     mj_deleteModel(m);
   });
+  if (!kResidentMemoryIsMeaningful) GTEST_SKIP() << "AddressSanitizer build: LeakSanitizer checks";
   EXPECT_LT(growth, kLeakBound) << "resident memory grew by " << growth << " bytes";
 }
 
