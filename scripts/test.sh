@@ -24,8 +24,9 @@ ctest --test-dir "$TERRADYN_BUILD_DIR" --output-on-failure -j "$(nproc)"
 #                         as the plugin and stability tests, which the sanitizers do cover.
 # sandbot.SandbotFiles.* (the scene files loaded the way users load them) is kept: it is quick.
 ASAN_DIR="$ROOT/build/asan"
-ASAN_TARGETS=(core_test core_rft_test plugin_test stability_test sandbot_load_test)
-ASAN_TESTS='^(core|plugin|stability)\.|^sandbot\.SandbotFiles\.'
+ASAN_TARGETS=(core_test core_rft_test core_property_test reference_test plugin_test stability_test
+  passivity_test property_test sandbot_load_test)
+ASAN_TESTS='^(core|reference|plugin|stability|passivity|property)\.|^sandbot\.SandbotFiles\.'
 if [[ ! -f "$ASAN_DIR/CMakeCache.txt" ]]; then
   mkdir -p "$ASAN_DIR"
   echo "[terradyn test] configuring the sanitizer build in build/asan"
