@@ -11,6 +11,20 @@ endif()
 option(TERRADYN_WERROR "Treat compiler warnings as errors" OFF)
 option(TERRADYN_BUILD_TESTS "Build the tests" ON)
 option(TERRADYN_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+option(TERRADYN_BUILD_APPS "Build the apps (build/bin)" ON)
+# The Python package (pyproject.toml, scikit-build-core): only the plugin library and the package
+# files, installed into site-packages/terradyn, linked to the build environment's mujoco wheel.
+option(TERRADYN_PACKAGE "Build the Python package terradyn (skips apps, tests, benchmarks)" OFF)
+if(TERRADYN_PACKAGE)
+  set(TERRADYN_BUILD_APPS OFF)
+  set(TERRADYN_BUILD_TESTS OFF)
+  set(TERRADYN_BUILD_BENCHMARKS OFF)
+  # scikit-build-core passes the build environment's interpreter, whose mujoco pyproject.toml pins.
+  if(NOT Python_EXECUTABLE)
+    message(FATAL_ERROR "terradyn: TERRADYN_PACKAGE needs Python_EXECUTABLE (set by scikit-build-core)")
+  endif()
+  set(TERRADYN_PYTHON "${Python_EXECUTABLE}" CACHE FILEPATH "" FORCE)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(TERRADYN_WERROR)
@@ -28,9 +42,19 @@ include(cmake/TerradynEmbed.cmake)
 # Binaries find exactly the libmujoco they were linked against without LD_LIBRARY_PATH.
 set(CMAKE_BUILD_RPATH "${TERRADYN_MUJOCO_LIBDIR}")
 set(CMAKE_INSTALL_RPATH "${TERRADYN_MUJOCO_LIBDIR}")
+if(TERRADYN_PACKAGE)
+  # site-packages/terradyn/libterradyn.so next to site-packages/mujoco/libmujoco.so.X.Y.Z (Python
+  # has loaded that very file already when `import terradyn` imports mujoco first).
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../mujoco")
+endif()
 
 add_subdirectory(plugin)
-add_subdirectory(apps)
+if(TERRADYN_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(TERRADYN_PACKAGE)
+  add_subdirectory(python)
+endif()
 if(TERRADYN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -73,6 +73,7 @@ else()
   string(REPLACE "\n" ";" _out "${_out}")
   list(GET _out 0 _pkgdir)
   list(GET _out 1 _ver)
+  set(TERRADYN_MUJOCO_PY_VERSION "${_ver}")  # the mujoco wheel's version (python/CMakeLists.txt)
   # The wheel ships only the versioned file; its SONAME is that same name.
   set(_lib "${_pkgdir}/libmujoco.so.${_ver}")
   if(NOT EXISTS "${_lib}")

@@ -1,5 +1,6 @@
 # libterradyn: the MuJoCo plugin library (registers terradyn.granular when loaded).
 add_library(terradyn SHARED
+  c_api.cc
   config.cc
   force_model.cc
   granular.cc

@@ -875,6 +875,18 @@ Eigen::Vector3d Granular::NetForce() const {
   return f;
 }
 
+Wrench Granular::AppliedWrench(size_t slot) const {
+  Wrench w;
+  for (const TaggedGeom& tg : geoms_) {
+    if (tg.body_slot == static_cast<int>(slot)) w.active_elements += tg.wrench.active_elements;
+  }
+  if (slot < bodies_.size() && body_active_[slot] && w.active_elements > 0) {
+    w.force = body_scale_[slot] * body_force_[slot];
+    w.torque = body_scale_[slot] * body_torque_[slot];
+  }
+  return w;
+}
+
 long long Granular::element_count() const {
   long long n = 0;
   for (const TaggedGeom& tg : geoms_) n += static_cast<long long>(tg.elements.size());

@@ -104,6 +104,12 @@ class Granular {
   const std::string& model() const { return model_; }
   // Sum of the last forces over all tagged geoms (N, world frame).
   Eigen::Vector3d NetForce() const;
+  // The tagged bodies, in slot order (body_slot of TaggedGeom).
+  const std::vector<int>& bodies() const { return bodies_; }
+  // What the last Compute applied to the slot-th tagged body: force and torque about its centre
+  // of mass (world frame, after the passivity rule; zero when it carried none), and its active
+  // elements.
+  Wrench AppliedWrench(size_t slot) const;
   long long element_count() const;
   // Estimated largest stable time step (s; README, "Time step") and the body that sets it
   // (infinity and -1 when no body has mass and area).

@@ -1,0 +1,60 @@
+// A small C API of libterradyn for callers that cannot use C++ (Python's ctypes: the terradyn
+// package, python/terradyn/_library.py). Every function is extern "C", takes plain numbers and
+// pointers, and never exposes the layout of a C++ object.
+//
+// Media: the presets of plugin/core/medium.h, by index in [0, terradyn_medium_count()).
+// Instances: a terradyn.granular instance of a model, by its index in [0, m->nplugin), read from
+// the mjData it was stepped with; what the last compute (mj_forward, mj_step) found.
+
+#ifndef TERRADYN_PLUGIN_GRANULAR_C_API_H_
+#define TERRADYN_PLUGIN_GRANULAR_C_API_H_
+
+#include <mujoco/mujoco.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+// The version of this API (1), and the MuJoCo version the library was built against ("4.0.1").
+int terradyn_api_version(void);
+const char* terradyn_mujoco_version(void);
+
+// The number of medium presets; a preset's name and description (nullptr when out of range).
+int terradyn_medium_count(void);
+const char* terradyn_medium_name(int medium);
+const char* terradyn_medium_description(int medium);
+// 1 when the preset's coefficients depend on the volume fraction phi, accepted in
+// [*phi_min, *phi_max]; 0 for a preset with one state (phi_min and phi_max set to NaN); -1 when
+// out of range.
+int terradyn_medium_phi_range(int medium, double* phi_min, double* phi_max);
+// The yield-law coefficients at phi (ignored by one-state presets): alpha_p, alpha_d, alpha_up
+// (N/m^3), friction; and the bulk density (kg/m^3) of the dynamic term. 0 on success, -1 when the
+// preset is out of range or phi outside its range.
+int terradyn_medium_coefficients(int medium, double phi, double out[5]);
+
+// Whether instance `instance` of m is a terradyn.granular instance with its data in d (1), or not
+// (0).
+int terradyn_is_instance(const mjModel* m, const mjData* d, int instance);
+// The instance's tagged bodies: their number (-1 if not an instance), and the id of the slot-th.
+int terradyn_body_count(const mjModel* m, const mjData* d, int instance);
+int terradyn_body_id(const mjModel* m, const mjData* d, int instance, int slot);
+// The granular force (N) and torque (N m, about the body's centre of mass), world frame, that the
+// last compute applied to the slot-th tagged body (after the passivity rule); zero when none of
+// its elements touched the grains. Returns the body's active elements, or -1 on a bad argument.
+int terradyn_body_wrench(const mjModel* m, const mjData* d, int instance, int slot, double force[3],
+                         double torque[3]);
+// Elements of the instance: all (cut at init) and active in the last compute (submerged and
+// leading); -1 if not an instance.
+long long terradyn_element_count(const mjModel* m, const mjData* d, int instance);
+long long terradyn_active_elements(const mjModel* m, const mjData* d, int instance);
+// The estimated largest stable time step (s; infinity when no body has mass and area) and the
+// body that sets it (-1 then); NaN if not an instance.
+double terradyn_stable_timestep(const mjModel* m, const mjData* d, int instance, int* body);
+// The height of the free surface (m); NaN if not an instance.
+double terradyn_surface_height(const mjModel* m, const mjData* d, int instance);
+
+#ifdef __cplusplus
+}  // extern "C"
+#endif
+
+#endif  // TERRADYN_PLUGIN_GRANULAR_C_API_H_

@@ -1,0 +1,68 @@
+"""terradyn: granular ground for MuJoCo robots.
+
+`import terradyn` loads the plugin library into MuJoCo once (mujoco.mj_loadPluginLibrary), so
+that `mujoco.MjModel.from_xml_path(...)` opens any scene using `terradyn.granular`. The package
+works only with the exact mujoco version it was built against; with any other it refuses to
+import.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import mujoco
+
+from . import _build
+
+__version__: str = _build.VERSION
+#: The mujoco version libterradyn.so was built and linked against.
+MUJOCO_VERSION: str = _build.MUJOCO_VERSION
+
+if mujoco.__version__ != MUJOCO_VERSION:
+    raise ImportError(
+        f"terradyn {__version__} was built against mujoco {MUJOCO_VERSION}, but mujoco "
+        f"{mujoco.__version__} is installed: install mujoco=={MUJOCO_VERSION} or rebuild "
+        f"terradyn against mujoco {mujoco.__version__}")
+
+from . import _library  # noqa: E402
+
+mujoco.mj_loadPluginLibrary(str(_library.LIBRARY_PATH))
+_lib = _library.load()
+
+from .bed import PLUGIN_NAME, add_bed  # noqa: E402
+from .media import Coefficients, Medium, read_media  # noqa: E402
+from .state import BedState, BodyForce, bed_state, instances  # noqa: E402
+
+_MEDIA = read_media(_lib)
+
+
+def plugin_path() -> str:
+    """The path of the loaded plugin library, libterradyn.so inside the package."""
+    return str(_library.LIBRARY_PATH)
+
+
+def media() -> dict[str, Medium]:
+    """The medium presets by name (the plugin's `medium` key), with their phi ranges and
+    coefficients, as the library defines them."""
+    return dict(_MEDIA)
+
+
+def scene_path(name: str) -> str:
+    """The path of a scene shipped with the package: "penetration", "sandbot", "swimmer",
+    "wedge_drag" (the repository's scenes/)."""
+    path = Path(__file__).resolve().parent / "scenes" / f"{name}.xml"
+    if not path.is_file():
+        raise FileNotFoundError(f"no terradyn scene '{name}' ({path})")
+    return str(path)
+
+
+try:  # terradyn/SandBot-v0, when Gymnasium is installed (pip install terradyn[gym])
+    import gymnasium as _gymnasium  # noqa: F401
+except ImportError:
+    pass
+else:
+    from .envs import register_envs as _register_envs
+
+    _register_envs()
+
+__all__ = ["BedState", "BodyForce", "Coefficients", "MUJOCO_VERSION", "Medium", "PLUGIN_NAME",
+           "add_bed", "bed_state", "instances", "media", "plugin_path", "scene_path"]

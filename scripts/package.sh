@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs the Python package terradyn (pyproject.toml) into a fresh virtual environment,
+# build/pyenv, the way a user does (`pip install ".[gym]"` from the clone), with pytest pinned as in
+# requirements.txt. Idempotent: skipped when build/pyenv already holds the package built from the
+# same sources (a hash of the files the package is built from). Run by scripts/test.sh.
+#   TERRADYN_PYENV  the environment's folder (default: build/pyenv)
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+PYENV="${TERRADYN_PYENV:-$ROOT/build/pyenv}"
+say() { printf '[terradyn package] %s\n' "$*"; }
+
+cd "$ROOT"
+sources=(pyproject.toml CMakeLists.txt cmake plugin python scenes models/sandbot.xml README.md)
+hash="$( (git ls-files -co --exclude-standard -- "${sources[@]}" 2>/dev/null ||
+          find "${sources[@]}" -type f) | LC_ALL=C sort | xargs sha256sum | sha256sum | cut -d' ' -f1)"
+stamp="$PYENV/.terradyn-source.sha256"
+if [[ -f "$stamp" && "$(cat "$stamp")" == "$hash" ]] && "$PYENV/bin/python" -c "import terradyn" 2>/dev/null; then
+  say "build/pyenv: terradyn up to date (source $hash)"
+  exit 0
+fi
+start=$SECONDS
+if [[ ! -x "$PYENV/bin/python" ]]; then
+  say "creating ${PYENV#"$ROOT"/}"
+  python3 -m venv "$PYENV"
+fi
+pip=("$PYENV/bin/python" -m pip --disable-pip-version-check --quiet)
+"${pip[@]}" install "$(grep -E '^pytest==' requirements.txt)"
+say "pip install \".[gym]\" (builds libterradyn.so with scikit-build-core)"
+rm -f "$stamp"
+"${pip[@]}" install ".[gym]" || { say "error: pip install . failed"; exit 1; }
+echo "$hash" > "$stamp"
+say "installed in $((SECONDS - start)) s"
