@@ -1,0 +1,83 @@
+"""terradyn.add_bed on a user's MjSpec, and terradyn.bed_state's per-instance results."""
+import mujoco
+import numpy as np
+import pytest
+
+import terradyn
+
+
+def robot(spec: mujoco.MjSpec, z: float = 0.05) -> None:
+    """A 1 kg, 10 cm x 10 cm box on a free joint, and a ball above it that is not tagged."""
+    body = spec.worldbody.add_body(name="box", pos=[0, 0, z])
+    body.add_freejoint()
+    body.add_geom(name="box", type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.05, 0.05, 0.01], mass=1)
+    ball = spec.worldbody.add_body(name="ball", pos=[0.5, 0, 0.3])
+    ball.add_freejoint()
+    ball.add_geom(name="ball", type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[0.02, 0, 0], mass=0.1)
+
+
+def settle(m, d, seconds):
+    for _ in range(int(seconds / m.opt.timestep)):
+        mujoco.mj_step(m, d)
+
+
+def test_add_bed_holds_a_box_and_leaves_the_rest_rigid():
+    spec = mujoco.MjSpec()
+    spec.option.timestep = 0.001
+    robot(spec)
+    plugin = terradyn.add_bed(spec, bodies=["box"], medium="poppy_seeds", phi=0.6,
+                              floor_depth=0.1)
+    assert plugin.plugin_name == "terradyn.granular" and plugin.name == "bed"
+    m = spec.compile()
+    d = mujoco.MjData(m)
+    settle(m, d, 1.0)
+    state = terradyn.bed_state(m, d, "bed")
+    box = state.bodies["box"]
+    weight = 1 * 9.81
+    # The box rests in the grains: they carry its weight, it sank but not to the floor.
+    assert box.force[2] == pytest.approx(weight, rel=0.02)
+    assert box.active_elements > 0 and state.active_elements == box.active_elements
+    assert -0.1 < d.body("box").xpos[2] < 0.0
+    assert state.surface_height == 0 and state.instance == "bed"
+    assert state.element_count > 0
+    assert state.stable_body == "box" and 0 < state.stable_timestep < np.inf
+    # The untagged ball fell through the visual surface onto the rigid floor (top at -0.1).
+    assert d.body("ball").xpos[2] == pytest.approx(-0.1 + 0.02, abs=2e-3)
+    # The surface plane collides with nothing; the floor does.
+    plane, floor = m.geom("bed_surface").id, m.geom("bed_floor").id
+    assert m.geom_contype[plane] == 0 and m.geom_conaffinity[plane] == 0
+    assert m.geom_contype[floor] == 1 and m.geom_conaffinity[floor] == 1
+
+
+def test_bed_state_above_the_surface_is_zero():
+    spec = mujoco.MjSpec()
+    robot(spec, z=0.5)
+    terradyn.add_bed(spec, geoms=["box"], medium="sand_generic", model="rft3d",
+                     element_size=0.01, static_support=False)
+    m = spec.compile()
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    state = terradyn.bed_state(m, d)
+    assert np.all(state.bodies["box"].force == 0) and state.active_elements == 0
+    # element_size=0.01 went through: 10 x 10 elements on each big face, 10 x 2 on each side
+    # (the default 2 cm would give 2 x 25 + 4 x 5).
+    assert state.element_count == 2 * 100 + 4 * 20
+
+
+def test_bad_keys_fail_the_compile_with_the_plugin_message():
+    spec = mujoco.MjSpec()
+    robot(spec)
+    terradyn.add_bed(spec, bodies=["box"], medium="poppy_seeds", phi=0.9)
+    with pytest.raises(ValueError, match=r"instance 'bed': key 'phi' = '0.9'"):
+        spec.compile()
+    with pytest.raises(ValueError, match="tag at least one"):
+        terradyn.add_bed(mujoco.MjSpec(), medium="poppy_seeds", phi=0.6)
+
+
+def test_bed_state_refuses_what_is_not_a_terradyn_instance():
+    m = mujoco.MjModel.from_xml_path(terradyn.scene_path("penetration"))
+    d = mujoco.MjData(m)
+    with pytest.raises(KeyError):
+        terradyn.bed_state(m, d, "nothing")
+    with pytest.raises(ValueError):
+        terradyn.bed_state(m, d, 3)
