@@ -71,7 +71,10 @@ int terradyn_medium_coefficients(int medium, double phi, double out[5]) {
 }
 
 int terradyn_is_instance(const mjModel* m, const mjData* d, int instance) {
-  return Instance(m, d, instance) ? 1 : 0;
+  if (d) return Instance(m, d, instance) ? 1 : 0;
+  if (!m || instance < 0 || instance >= m->nplugin) return 0;
+  const mjpPlugin* p = mjp_getPluginAtSlot(m->plugin[instance]);
+  return p && std::string(p->name) == terradyn::kGranularPluginName ? 1 : 0;
 }
 
 int terradyn_body_count(const mjModel* m, const mjData* d, int instance) {

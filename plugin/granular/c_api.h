@@ -32,8 +32,8 @@ int terradyn_medium_phi_range(int medium, double* phi_min, double* phi_max);
 // preset is out of range or phi outside its range.
 int terradyn_medium_coefficients(int medium, double phi, double out[5]);
 
-// Whether instance `instance` of m is a terradyn.granular instance with its data in d (1), or not
-// (0).
+// Whether instance `instance` of m is a terradyn.granular instance (1) or not (0); with d, also
+// that d holds its data (made by mj_makeData of m).
 int terradyn_is_instance(const mjModel* m, const mjData* d, int instance);
 // The instance's tagged bodies: their number (-1 if not an instance), and the id of the slot-th.
 int terradyn_body_count(const mjModel* m, const mjData* d, int instance);

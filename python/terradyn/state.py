@@ -37,9 +37,7 @@ def instances(model: mujoco.MjModel) -> list[int]:
     """Indices of the terradyn.granular instances of `model` (plugin instance ids)."""
     from . import _lib
 
-    data = mujoco.MjData(model)
-    return [i for i in range(model.nplugin)
-            if _lib.terradyn_is_instance(model._address, data._address, i)]
+    return [i for i in range(model.nplugin) if _lib.terradyn_is_instance(model._address, None, i)]
 
 
 def _instance_id(model: mujoco.MjModel, data: mujoco.MjData,
