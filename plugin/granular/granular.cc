@@ -523,11 +523,15 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
 void Granular::Reset(const mjModel* m, mjtNum* plugin_state, int instance) const {
   (void)m;
   (void)instance;
+  // MuJoCo passes this instance's own state, d->plugin_state + m->plugin_stateadr[instance]
+  // (state_adr_): the parts are at their offsets from it. (Offsetting by state_adr_ again left a
+  // second instance's state unset and wrote past the end of plugin_state.)
+  const int support = 0, band = band_adr_ - state_adr_, memory = memory_adr_ - state_adr_;
   for (size_t b = 0; b < bodies_.size(); ++b) {
-    if (support_) support_->Reset(plugin_state + state_adr_ + StaticSupport::kStatePerBody * b);
-    if (band_) band_->Reset(plugin_state + band_adr_ + ShearBand::kStatePerBody * b);
+    if (support_) support_->Reset(plugin_state + support + StaticSupport::kStatePerBody * b);
+    if (band_) band_->Reset(plugin_state + band + ShearBand::kStatePerBody * b);
   }
-  if (memory_) memory_->Reset(plugin_state + memory_adr_);
+  if (memory_) memory_->Reset(plugin_state + memory);
 }
 
 void Granular::AdvanceMemory(const mjModel* m, mjData* d) {

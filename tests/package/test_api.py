@@ -81,3 +81,32 @@ def test_bed_state_refuses_what_is_not_a_terradyn_instance():
         terradyn.bed_state(m, d, "nothing")
     with pytest.raises(ValueError):
         terradyn.bed_state(m, d, 3)
+
+
+def test_two_beds_on_one_spec():
+    """Two add_bed calls: two instances, each with its medium, surface and own results."""
+    spec = mujoco.MjSpec()
+    spec.option.timestep = 0.001
+    for name, x in (("loose", 0.0), ("sand", 1.0)):
+        body = spec.worldbody.add_body(name=name, pos=[x, 0, 0.03])
+        body.add_freejoint()
+        body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.05, 0.05, 0.01], mass=1)
+    terradyn.add_bed(spec, bodies=["loose"], medium="poppy_seeds_loose")
+    terradyn.add_bed(spec, bodies=["sand"], medium="sand_generic", name="sandbed",
+                     surface=-0.02)
+    m = spec.compile()
+    assert terradyn.instances(m) == [0, 1]
+    d = mujoco.MjData(m)
+    settle(m, d, 1.0)
+    loose, sand = terradyn.bed_state(m, d, "bed"), terradyn.bed_state(m, d, "sandbed")
+    assert list(loose.bodies) == ["loose"] and list(sand.bodies) == ["sand"]
+    assert sand.surface_height == -0.02
+    for state in (loose, sand):
+        assert next(iter(state.bodies.values())).force[2] == pytest.approx(9.81, rel=0.02)
+    # Each rests with its bottom face below its own surface; the stiffer sand holds its box
+    # shallower.
+    depth_loose = 0 - (d.body("loose").xpos[2] - 0.01)
+    depth_sand = -0.02 - (d.body("sand").xpos[2] - 0.01)
+    assert 0 < depth_sand < depth_loose
+    with pytest.raises(ValueError, match="2 terradyn.granular instances"):
+        terradyn.bed_state(m, d)

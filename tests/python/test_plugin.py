@@ -68,3 +68,34 @@ def test_rollout_threads_run_the_native_plugin():
     mujoco.mj_getState(m, d, x, spec)
     assert np.array_equal(states[0, -1], x)
     assert x[1] < x0[1] - 0.02  # the plate went down into the bed
+
+
+TWO_BEDS = """<mujoco><option timestep="0.001"/>
+  <extension><plugin plugin="terradyn.granular">
+    <instance name="one"><config key="medium" value="poppy_seeds"/><config key="phi" value="0.6"/>
+      <config key="surface" value="0"/><config key="bodies" value="a"/></instance>
+    <instance name="two"><config key="medium" value="poppy_seeds"/><config key="phi" value="0.6"/>
+      <config key="surface" value="0"/><config key="bodies" value="b"/></instance>
+  </plugin></extension>
+  <worldbody>
+    <body name="a" pos="0 0 -0.01"><freejoint/><geom type="sphere" size="0.02"/></body>
+    <body name="b" pos="1 0 -0.01"><freejoint/><geom type="sphere" size="0.02"/></body>
+  </worldbody></mujoco>"""
+
+
+def test_two_instances_reset_their_own_state_and_feel_the_same_grains():
+    """Each instance's reset writes its own plugin_state (a second instance's was left unset,
+    and the first's reset wrote past the end of plugin_state, before 2026-12-17)."""
+    m = mujoco.MjModel.from_xml_string(TWO_BEDS)
+    assert list(m.plugin_statenum) == [8, 8] and list(m.plugin_stateadr) == [0, 8]
+    d = mujoco.MjData(m)
+    d.plugin_state[:] = 7
+    mujoco.mj_resetData(m, d)
+    one, two = d.plugin_state[:8].copy(), d.plugin_state[8:].copy()
+    assert np.array_equal(one, two) and 7 not in one
+    # The same sphere in the same grains: the same forces, bit for bit, step after step.
+    d.qvel[2] = d.qvel[8] = -0.1
+    for _ in range(200):
+        mujoco.mj_step(m, d)
+        assert np.array_equal(d.qfrc_passive[:6], d.qfrc_passive[6:])
+    assert d.qfrc_passive[2] > 0
