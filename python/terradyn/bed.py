@@ -58,7 +58,8 @@ def add_bed(spec: mujoco.MjSpec, *, medium: str, bodies: Optional[Sequence[Named
         raise ValueError("add_bed: tag at least one body or geom (bodies=[...] or geoms=[...])")
     if len(size) != 2:
         raise ValueError(f"add_bed: size is the plane's two half-sizes, got {size!r}")
-    config = {"medium": medium, "model": model, "surface": f"{name}_surface"}
+    config: dict[str, object] = {"medium": medium, "model": model,
+                                 "surface": f"{name}_surface"}
     if phi is not None:
         config["phi"] = phi
     if tagged_bodies:

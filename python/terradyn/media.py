@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import ctypes
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Optional, Tuple
 
 
@@ -27,7 +27,7 @@ class Medium:
     #: (phi_min, phi_max) accepted by the `phi` key, or None for a preset with one state (which
     #: refuses `phi`).
     phi_range: Optional[Tuple[float, float]]
-    _index: int
+    _index: int = field(repr=False, compare=False)
 
     def coefficients(self, phi: Optional[float] = None) -> Coefficients:
         """The coefficients at volume fraction `phi` (required for, and only for, presets with a

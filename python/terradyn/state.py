@@ -53,12 +53,12 @@ def _instance_id(model: mujoco.MjModel, data: mujoco.MjData,
                  if _lib.terradyn_is_instance(model._address, data._address, i)]
         if len(found) != 1:
             raise ValueError(f"the model has {len(found)} terradyn.granular instances; name one")
-        i = found[0]
+        i = int(found[0])
     else:
         i = int(instance)
     if not _lib.terradyn_is_instance(model._address, data._address, i):
         raise ValueError(f"plugin instance {instance!r} is not a terradyn.granular instance")
-    return i
+    return int(i)
 
 
 def bed_state(model: mujoco.MjModel, data: mujoco.MjData,

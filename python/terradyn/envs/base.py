@@ -93,7 +93,7 @@ class BedEnv(gymnasium.Env):
         camera.trackbodyid = self._body
         camera.distance = self.camera_distance
         self._renderer.update_scene(self.data, camera)
-        return self._renderer.render()
+        return np.asarray(self._renderer.render())
 
     def close(self) -> None:
         if self._renderer is not None:
