@@ -10,7 +10,8 @@ PYENV="${TERRADYN_PYENV:-$ROOT/build/pyenv}"
 say() { printf '[terradyn package] %s\n' "$*"; }
 
 cd "$ROOT"
-sources=(pyproject.toml CMakeLists.txt cmake plugin python scenes models/sandbot.xml README.md)
+sources=(pyproject.toml requirements.txt CMakeLists.txt cmake plugin python scenes models/sandbot.xml
+         README.md)
 hash="$( (git ls-files -co --exclude-standard -- "${sources[@]}" 2>/dev/null ||
           find "${sources[@]}" -type f) | LC_ALL=C sort | xargs sha256sum | sha256sum | cut -d' ' -f1)"
 stamp="$PYENV/.terradyn-source.sha256"

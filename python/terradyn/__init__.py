@@ -25,7 +25,13 @@ if mujoco.__version__ != MUJOCO_VERSION:
 
 from . import _library  # noqa: E402
 
-mujoco.mj_loadPluginLibrary(str(_library.LIBRARY_PATH))
+try:
+    mujoco.mj_loadPluginLibrary(str(_library.LIBRARY_PATH))
+except mujoco.FatalError as error:
+    raise ImportError(
+        f"terradyn: cannot load {_library.LIBRARY_PATH}: {error} (another libterradyn.so, "
+        "loaded with mujoco.mj_loadPluginLibrary, e.g. a CMake build's; import terradyn instead "
+        "of loading a library)") from error
 _lib = _library.load()
 
 from .bed import PLUGIN_NAME, add_bed  # noqa: E402

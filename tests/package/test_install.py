@@ -45,6 +45,18 @@ def test_another_mujoco_version_refuses_the_import(tmp_path):
     assert f"built against mujoco {terradyn.MUJOCO_VERSION}" in last and "9.9.9" in last
 
 
+def test_another_libterradyn_loaded_first_refuses_the_import(tmp_path):
+    other = tmp_path / "libterradyn.so"
+    other.write_bytes(Path(terradyn.plugin_path()).read_bytes())
+    script = f"import mujoco; mujoco.mj_loadPluginLibrary({str(other)!r}); import terradyn"
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                         cwd=tmp_path, timeout=60)
+    assert out.returncode != 0
+    last = out.stderr.strip().splitlines()[-1]
+    assert last.startswith("ImportError: terradyn: cannot load ")
+    assert "'terradyn.granular' is already registered" in last
+
+
 def test_every_shipped_scene_opens_after_import():
     for name in ("penetration", "sandbot", "swimmer", "wedge_drag"):
         m = mujoco.MjModel.from_xml_path(terradyn.scene_path(name))
