@@ -110,3 +110,23 @@ def test_two_beds_on_one_spec():
     assert 0 < depth_sand < depth_loose
     with pytest.raises(ValueError, match="2 terradyn.granular instances"):
         terradyn.bed_state(m, d)
+
+
+def test_the_c_api_refuses_bad_arguments():
+    lib = terradyn._lib
+    assert lib.terradyn_mujoco_version().decode() == terradyn.MUJOCO_VERSION
+    m = mujoco.MjModel.from_xml_path(terradyn.scene_path("penetration"))
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    bad_model = mujoco.MjModel.from_xml_string("<mujoco/>")
+    assert lib.terradyn_is_instance(m._address, d._address, 0) == 1
+    assert lib.terradyn_is_instance(m._address, None, 1) == 0
+    assert lib.terradyn_is_instance(bad_model._address, None, 0) == 0
+    assert lib.terradyn_body_count(m._address, d._address, 1) == -1
+    assert lib.terradyn_body_id(m._address, d._address, 0, 1) == -1
+    assert lib.terradyn_body_id(m._address, d._address, 0, 0) == m.body("plate").id
+    assert lib.terradyn_body_wrench(m._address, d._address, 0, -1, None, None) == -1
+    assert lib.terradyn_element_count(m._address, None, 0) == -1
+    assert np.isnan(lib.terradyn_surface_height(m._address, d._address, 2))
+    assert lib.terradyn_medium_name(terradyn._lib.terradyn_medium_count()) is None
+    assert lib.terradyn_medium_phi_range(-1, None, None) == -1
