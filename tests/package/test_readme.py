@@ -25,6 +25,7 @@ def test_the_section_has_its_examples():
     assert any("terradyn.add_bed" in b for b in BLOCKS)
     assert any("rollout.rollout" in b for b in BLOCKS)
     assert any("terradyn/SandBot-v0" in b for b in BLOCKS)
+    assert any("@ray.remote" in b for b in BLOCKS)
 
 
 @pytest.mark.parametrize("block", BLOCKS, ids=[f"block{i}" for i in range(len(BLOCKS))])
