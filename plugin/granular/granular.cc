@@ -524,11 +524,15 @@ std::unique_ptr<Granular> Granular::Create(const mjModel* m, mjData* d, int inst
 void Granular::Reset(const mjModel* m, mjtNum* plugin_state, int instance) const {
   (void)m;
   (void)instance;
+  // MuJoCo passes this instance's own state, d->plugin_state + m->plugin_stateadr[instance]
+  // (state_adr_): the parts are at their offsets from it. (Offsetting by state_adr_ again left a
+  // second instance's state unset and wrote past the end of plugin_state.)
+  const int support = 0, band = band_adr_ - state_adr_, memory = memory_adr_ - state_adr_;
   for (size_t b = 0; b < bodies_.size(); ++b) {
-    if (support_) support_->Reset(plugin_state + state_adr_ + StaticSupport::kStatePerBody * b);
-    if (band_) band_->Reset(plugin_state + band_adr_ + ShearBand::kStatePerBody * b);
+    if (support_) support_->Reset(plugin_state + support + StaticSupport::kStatePerBody * b);
+    if (band_) band_->Reset(plugin_state + band + ShearBand::kStatePerBody * b);
   }
-  if (memory_) memory_->Reset(plugin_state + memory_adr_);
+  if (memory_) memory_->Reset(plugin_state + memory);
 }
 
 void Granular::AdvanceMemory(const mjModel* m, mjData* d) {
@@ -875,6 +879,18 @@ Eigen::Vector3d Granular::NetForce() const {
   Eigen::Vector3d f = Eigen::Vector3d::Zero();
   for (const TaggedGeom& tg : geoms_) f += tg.wrench.force;
   return f;
+}
+
+Wrench Granular::AppliedWrench(size_t slot) const {
+  Wrench w;
+  for (const TaggedGeom& tg : geoms_) {
+    if (tg.body_slot == static_cast<int>(slot)) w.active_elements += tg.wrench.active_elements;
+  }
+  if (slot < bodies_.size() && body_active_[slot] && w.active_elements > 0) {
+    w.force = body_scale_[slot] * body_force_[slot];
+    w.torque = body_scale_[slot] * body_torque_[slot];
+  }
+  return w;
 }
 
 long long Granular::element_count() const {
