@@ -46,11 +46,10 @@ inline double StopScale(double power, double rate, double dt) {
 // A step that turns a body by more than this (rad) cannot resolve the law's dependence on the
 // direction of each element's motion, and MuJoCo's explicit integration of fast rotation gains
 // energy [assumed; chosen on the property sweep of 5000 cases (docs/reliability.md): without the
-// limit several blew up; with 0.5 rad per step (2000 cases, no meshes) the worst rise was 1e-3 of
-// the energy scale, with
-// 0.1 rad 2e-4, with 0.05 rad 1e-4 (at 1 ms, 50 rad/s: SandBot's servo-driven legs, turning up
-// to 47 rad/s, are not limited by it), with 0.03 rad 2e-5].
-inline constexpr double kMaxTurnPerStep = 0.05;
+// limit several blew up; the worst step rise was 1e-3 of the energy scale at 0.5 rad per step
+// (2000 cases, no meshes), 2.2e-4 at 0.1 rad, 1e-4 at 0.05 and 2e-5 at 0.03. 0.05 rad stopped
+// SandBot walking at a 2 ms step (-0.7 cm/s against +31 at 0.1 rad), so 0.1].
+inline constexpr double kMaxTurnPerStep = 0.1;
 
 // The largest share s in [0, 1] for which |spin + s turn| <= max(limit, |spin|): an angular
 // velocity spin (rad/s) changed by s turn may not exceed `limit` unless it already does.
