@@ -23,6 +23,11 @@ ProbeResult EvaluateProbe(const Probe& probe) {
   SceneParts parts;
   parts.option = "<compiler angle=\"degree\"/><option gravity=\"0 0 0\"/>";
   parts.config = probe.config;
+  // A probe reads the law at one pose and velocity, not a step: the passivity rule, which limits
+  // a step's impulse to what stops the probe's 1 kg body, is off unless the caller sets it.
+  bool passivity_set = false;
+  for (const auto& [key, value] : parts.config) passivity_set = passivity_set || key == "passivity";
+  if (!passivity_set) parts.config.emplace_back("passivity", "false");
   parts.worldbody = "<body name=\"probe\" pos=\"" + Join(probe.pos) + "\" euler=\"" +
                     Join(probe.euler) +
                     "\"><plugin instance=\"bed\"/><freejoint/><geom name=\"probe\" type=\"" +
