@@ -2,8 +2,11 @@
 
 #include "plugin/granular/c_api.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <sstream>
 #include <string>
 
 #include "plugin/core/medium.h"
@@ -21,6 +24,33 @@ const terradyn::Granular* Instance(const mjModel* m, const mjData* d, int instan
   if (!m || !d) return nullptr;
   return terradyn::Granular::FromData(m, d, instance);
 }
+
+int Fail(const std::string& message, char* error, int error_size) {
+  if (error && error_size > 0) {
+    const size_t n = std::min(message.size(), static_cast<size_t>(error_size - 1));
+    std::memcpy(error, message.data(), n);
+    error[n] = '\0';
+  }
+  return -1;
+}
+
+bool Finite(const double* v, int n) {
+  if (!v) return false;
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(v[i])) return false;
+  }
+  return true;
+}
+
+std::string Number(double x) {
+  std::ostringstream s;
+  s.precision(12);
+  s << x;
+  return s.str();
+}
+
+// Text that goes into an XML attribute as it is.
+bool PlainText(const std::string& s) { return s.find_first_of("<>&\"") == std::string::npos; }
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -122,6 +152,100 @@ double terradyn_stable_timestep(const mjModel* m, const mjData* d, int instance,
 double terradyn_surface_height(const mjModel* m, const mjData* d, int instance) {
   const terradyn::Granular* g = Instance(m, d, instance);
   return g ? g->surface_height() : kNaN;
+}
+
+int terradyn_force(const char* shape, const double* size, int nsize, const double pos[3],
+                   const double quat[4], const double vel[3], const double angvel[3],
+                   const char* config, double force[3], double torque[3], long long* elements,
+                   int* active, char* error, int error_size) {
+  const std::string type = shape ? shape : "";
+  if (type != "box" && type != "sphere" && type != "capsule" && type != "cylinder" &&
+      type != "ellipsoid") {
+    return Fail("shape '" + type + "'; accepted: box, sphere, capsule, cylinder, ellipsoid", error,
+                error_size);
+  }
+  if (!size || nsize < 1 || nsize > 3) {
+    return Fail("size has " + std::to_string(size ? nsize : 0) + " numbers; accepted: 1 to 3",
+                error, error_size);
+  }
+  for (int i = 0; i < nsize; ++i) {
+    if (!(std::isfinite(size[i]) && size[i] > 0)) {
+      return Fail("size " + Number(size[i]) + "; accepted: finite sizes > 0 m", error, error_size);
+    }
+  }
+  if (!Finite(pos, 3) || !Finite(quat, 4) || !Finite(vel, 3) || !Finite(angvel, 3)) {
+    return Fail("pos, quat, vel and angvel: accepted: 3, 4, 3 and 3 finite numbers", error,
+                error_size);
+  }
+  const double qn =
+      std::sqrt(quat[0] * quat[0] + quat[1] * quat[1] + quat[2] * quat[2] + quat[3] * quat[3]);
+  if (!(qn > 0)) return Fail("quat is zero; accepted: a nonzero quaternion", error, error_size);
+  std::ostringstream x;
+  x.precision(17);
+  x << "<mujoco model=\"force\"><option gravity=\"0 0 0\"/>\n"
+    << "<extension><plugin plugin=\"" << terradyn::kGranularPluginName
+    << "\"><instance name=\"bed\">\n";
+  bool has_surface = false;
+  std::istringstream lines(config ? config : "");
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.empty()) continue;
+    const size_t eq = line.find('=');
+    if (eq == std::string::npos || eq == 0 || !PlainText(line)) {
+      return Fail("config line '" + line + "'; accepted: key=value, without <, >, & or \"", error,
+                  error_size);
+    }
+    has_surface = has_surface || line.substr(0, eq) == "surface";
+    x << "<config key=\"" << line.substr(0, eq) << "\" value=\"" << line.substr(eq + 1) << "\"/>\n";
+  }
+  if (!has_surface) x << "<config key=\"surface\" value=\"bed\"/>\n";
+  x << "</instance></plugin></extension>\n<worldbody>\n"
+    << "<geom name=\"bed\" type=\"plane\" size=\"1 1 0.01\" contype=\"0\" conaffinity=\"0\"/>\n"
+    << "<body name=\"probe\" pos=\"" << pos[0] << ' ' << pos[1] << ' ' << pos[2] << "\" quat=\""
+    << quat[0] / qn << ' ' << quat[1] / qn << ' ' << quat[2] / qn << ' ' << quat[3] / qn
+    << "\"><plugin instance=\"bed\"/><freejoint/><geom name=\"probe\" type=\"" << type
+    << "\" size=\"";
+  for (int i = 0; i < nsize; ++i) x << (i ? " " : "") << size[i];
+  x << "\" mass=\"1\"/></body>\n</worldbody>\n</mujoco>\n";
+  const std::string xml = x.str();
+
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
+  const char* file = "terradyn_force.xml";
+  mj_addBufferVFS(&vfs, file, xml.data(), static_cast<int>(xml.size()));
+  char message[1024] = "";
+  mjModel* m = mj_loadXML(file, &vfs, message, sizeof(message));
+  mj_deleteVFS(&vfs);
+  if (!m) return Fail(message, error, error_size);
+  mjData* d = mj_makeData(m);
+  if (!d) {
+    mj_deleteModel(m);
+    return Fail("cannot make the scene's mjData", error, error_size);
+  }
+  mj_kinematics(m, d);
+  // Free joint: linear velocity in the world frame, angular velocity in the body frame.
+  const mjtNum* R = d->xmat + 9 * 1;
+  for (int i = 0; i < 3; ++i) {
+    d->qvel[i] = vel[i];
+    d->qvel[3 + i] = R[i] * angvel[0] + R[3 + i] * angvel[1] + R[6 + i] * angvel[2];
+  }
+  mj_forward(m, d);
+  int status = -1;
+  for (int i = 0; i < m->nplugin && status != 0; ++i) {
+    const terradyn::Granular* g = terradyn::Granular::FromData(m, d, i);
+    if (!g || g->geoms().empty()) continue;
+    const terradyn::Granular::TaggedGeom& tg = g->geoms().front();
+    for (int k = 0; k < 3; ++k) {
+      if (force) force[k] = tg.wrench.force[k];
+      if (torque) torque[k] = tg.wrench.torque[k];
+    }
+    if (elements) *elements = static_cast<long long>(tg.elements.size());
+    if (active) *active = tg.wrench.active_elements;
+    status = 0;
+  }
+  mj_deleteData(d);
+  mj_deleteModel(m);
+  return status == 0 ? 0 : Fail("the generated scene has no granular geom", error, error_size);
 }
 
 }  // extern "C"

@@ -53,6 +53,21 @@ double terradyn_stable_timestep(const mjModel* m, const mjData* d, int instance,
 // The height of the free surface (m); NaN if not an instance.
 double terradyn_surface_height(const mjModel* m, const mjData* d, int instance);
 
+// The granular force (N) and torque (N m, about the geom centre), world frame, on one geom without
+// a scene: what terradyn_force (apps/force/force.cc) prints. The geom (shape: box, sphere,
+// capsule, cylinder or ellipsoid; size: its nsize in [1, 3] MuJoCo sizes, m, > 0) is put on a
+// free body with centre pos (m; the surface at z = 0), orientation quat (w x y z, normalized
+// here), linear velocity vel (m/s, world) and angular velocity angvel (rad/s, world), in a
+// generated scene of one terradyn.granular instance with the keys in config ("key=value" lines,
+// e.g. "medium=glass_beads_3mm\nmodel=rft3d"; surface defaults to the bed plane), evaluated by
+// mj_forward. Sets *elements and *active (either may be null) to the geom's elements and those
+// active. Returns 0 on success; -1 on bad input, with the reason in error (error_size bytes, may be
+// null), never exiting.
+int terradyn_force(const char* shape, const double* size, int nsize, const double pos[3],
+                   const double quat[4], const double vel[3], const double angvel[3],
+                   const char* config, double force[3], double torque[3], long long* elements,
+                   int* active, char* error, int error_size);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif

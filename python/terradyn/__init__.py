@@ -35,6 +35,7 @@ except mujoco.FatalError as error:
 _lib = _library.load()
 
 from .bed import PLUGIN_NAME, add_bed  # noqa: E402
+from .probe import GeomForce, force  # noqa: E402
 from .media import Coefficients, Medium, read_media  # noqa: E402
 from .state import BedState, BodyForce, bed_state, instances  # noqa: E402
 
@@ -70,5 +71,5 @@ else:
 
     _register_envs()
 
-__all__ = ["BedState", "BodyForce", "Coefficients", "MUJOCO_VERSION", "Medium", "PLUGIN_NAME",
-           "add_bed", "bed_state", "instances", "media", "plugin_path", "scene_path"]
+__all__ = ["BedState", "BodyForce", "Coefficients", "GeomForce", "MUJOCO_VERSION", "Medium", "PLUGIN_NAME",
+           "add_bed", "bed_state", "force", "instances", "media", "plugin_path", "scene_path"]
