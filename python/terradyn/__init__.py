@@ -62,6 +62,8 @@ def scene_path(name: str) -> str:
     return str(path)
 
 
+from . import sweep  # noqa: E402  (terradyn.sweep.sweep: SandBot grids, local or on Ray)
+
 try:  # terradyn/SandBot-v0, when Gymnasium is installed (pip install terradyn[gym])
     import gymnasium as _gymnasium  # noqa: F401
 except ImportError:
@@ -71,5 +73,6 @@ else:
 
     _register_envs()
 
-__all__ = ["BedState", "BodyForce", "Coefficients", "GeomForce", "MUJOCO_VERSION", "Medium", "PLUGIN_NAME",
-           "add_bed", "bed_state", "force", "instances", "media", "plugin_path", "scene_path"]
+__all__ = ["BedState", "BodyForce", "Coefficients", "GeomForce", "MUJOCO_VERSION", "Medium",
+           "PLUGIN_NAME", "add_bed", "bed_state", "force", "instances", "media", "plugin_path",
+           "scene_path", "sweep"]
