@@ -41,7 +41,10 @@ def force(shape: str = "box", size: Sequence[float] = (0.025, 0.025, 0.0015),
     half-length; m); pos: the geom centre (m); quat (w x y z) or euler (xyz Euler angles, degrees,
     as MJCF's default eulerseq), not both (default: identity); vel (m/s) and angvel (rad/s): world
     frame; medium, phi, model and any other plugin key (e.g. friction=0.3) as keyword arguments.
-    Defaults are the app's. Raises ValueError with the plugin's message on bad input.
+    Defaults are the app's. The geom is on a free 1 kg body stepped at MuJoCo's default 2 ms, so
+    the passivity rule caps the force at what stops that body in one step (the default probe:
+    1 kg x 1 cm/s / 2 ms = 5 N); pass passivity="false" for the force law itself. Raises
+    ValueError with the plugin's message on bad input.
     """
     from . import _lib  # the library, loaded by the package's import
 
@@ -81,4 +84,4 @@ def force(shape: str = "box", size: Sequence[float] = (0.025, 0.025, 0.0015),
         len(error))
     if status != 0:
         raise ValueError(f"terradyn.force: {error.value.decode(errors='replace')}")
-    return GeomForce(tuple(f), tuple(t), elements.value, active.value)
+    return GeomForce((f[0], f[1], f[2]), (t[0], t[1], t[2]), elements.value, active.value)
