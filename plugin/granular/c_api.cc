@@ -185,7 +185,7 @@ int terradyn_force(const char* shape, const double* size, int nsize, const doubl
   x << "<mujoco model=\"force\"><option gravity=\"0 0 0\"/>\n"
     << "<extension><plugin plugin=\"" << terradyn::kGranularPluginName
     << "\"><instance name=\"bed\">\n";
-  bool has_surface = false;
+  bool has_surface = false, has_passivity = false;
   std::istringstream lines(config ? config : "");
   std::string line;
   while (std::getline(lines, line)) {
@@ -196,9 +196,13 @@ int terradyn_force(const char* shape, const double* size, int nsize, const doubl
                   error_size);
     }
     has_surface = has_surface || line.substr(0, eq) == "surface";
+    has_passivity = has_passivity || line.substr(0, eq) == "passivity";
     x << "<config key=\"" << line.substr(0, eq) << "\" value=\"" << line.substr(eq + 1) << "\"/>\n";
   }
   if (!has_surface) x << "<config key=\"surface\" value=\"bed\"/>\n";
+  // The law at one pose and velocity, as terradyn_force reads it: without the passivity rule
+  // (which limits a step's impulse to what stops the probe's 1 kg body) unless the caller sets it.
+  if (!has_passivity) x << "<config key=\"passivity\" value=\"false\"/>\n";
   x << "</instance></plugin></extension>\n<worldbody>\n"
     << "<geom name=\"bed\" type=\"plane\" size=\"1 1 0.01\" contype=\"0\" conaffinity=\"0\"/>\n"
     << "<body name=\"probe\" pos=\"" << pos[0] << ' ' << pos[1] << ' ' << pos[2] << "\" quat=\""

@@ -41,10 +41,11 @@ def force(shape: str = "box", size: Sequence[float] = (0.025, 0.025, 0.0015),
     half-length; m); pos: the geom centre (m); quat (w x y z) or euler (xyz Euler angles, degrees,
     as MJCF's default eulerseq), not both (default: identity); vel (m/s) and angvel (rad/s): world
     frame; medium, phi, model and any other plugin key (e.g. friction=0.3) as keyword arguments.
-    Defaults are the app's. The geom is on a free 1 kg body stepped at MuJoCo's default 2 ms, so
-    the passivity rule caps the force at what stops that body in one step (the default probe:
-    1 kg x 1 cm/s / 2 ms = 5 N); pass passivity="false" for the force law itself. Raises
-    ValueError with the plugin's message on bad input.
+    Defaults are the app's. This is the force law itself: the passivity rule, which in a
+    simulation limits a step's impulse to what stops a body, is off unless passivity="true" is
+    passed (the geom is then on a free 1 kg body stepped at MuJoCo's default 2 ms: the default
+    probe is capped at 1 kg x 1 cm/s / 2 ms = 5 N). Raises ValueError with the plugin's message on
+    bad input.
     """
     from . import _lib  # the library, loaded by the package's import
 

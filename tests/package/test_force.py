@@ -53,16 +53,17 @@ def test_a_horizontal_plate_pushed_down_follows_the_plate_law():
     half, thickness = 0.03, 0.001
     area = (2 * half) ** 2
     for depth in (0.02, 0.04):  # of the plate's bottom face
-        # Fast enough that the onset tanh(v / v_reg) is 1; without the passivity rule, which
-        # limits the force on the probe's 1 kg body to what stops it in one step.
+        # Fast enough that the onset tanh(v / v_reg) is 1 (the passivity rule is off by default).
         r = terradyn.force(shape="box", size=(half, half, thickness / 2),
                            pos=(0, 0, -depth + thickness / 2), vel=(0, 0, -0.05), medium=medium,
-                           model="yield", passivity="false", static_support="false")
+                           model="yield", static_support="false")
         assert r.force[2] == pytest.approx(alpha_p * area * depth, rel=1e-6)
         assert r.force[0] == 0 and r.force[1] == 0
         assert r.active_elements == 9  # the bottom face's 3 x 3 elements of 2 cm
-    # The passivity rule caps the default probe (1 kg, 1 cm/s, 2 ms steps) at 1 kg 1 cm/s / 2 ms.
-    assert terradyn.force().force[2] == pytest.approx(0.01 / 0.002)
+    # With the passivity rule on, the default probe (1 kg, 1 cm/s, 2 ms steps) is capped at
+    # 1 kg 1 cm/s / 2 ms; off (the default), it is the law's, larger.
+    assert terradyn.force(passivity="true").force[2] == pytest.approx(0.01 / 0.002)
+    assert terradyn.force().force[2] > 0.01 / 0.002
     # Above the surface: no force.
     r = terradyn.force(pos=(0, 0, 0.01))
     assert r.force == (0.0, 0.0, 0.0) and r.active_elements == 0
